@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.16)
+project(mamp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MAMP_BUILD_TESTS "Build the test suite" ON)
+option(MAMP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+include(cmake/MampDependencies.cmake)
+include(cmake/MampWarnings.cmake)
+
+add_subdirectory(core)
+add_subdirectory(planners)
+add_subdirectory(sequencing)
+add_subdirectory(app)
+
+if(MAMP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+if(MAMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,37 @@
+// A cairo drawing surface in workspace coordinates (y up), written to PNG or SVG by file name.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <cairo.h>
+
+#include "mamp/core/aabb.h"
+
+namespace mamp::render {
+
+class Canvas {
+ public:
+  /// A canvas showing `area` with `pixelsPerUnit` scale plus a margin; `path` decides the
+  /// format (".svg" for SVG, anything else PNG).
+  Canvas(const Aabb2& area, double pixelsPerUnit, const std::string& path);
+  ~Canvas();
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  cairo_t* context() const { return cr_; }
+  /// Line widths and font sizes are given in pixels; this converts them to workspace units.
+  double pixels(double px) const { return px / scale_; }
+  /// Writes the file; throws std::runtime_error naming the path when cairo cannot.
+  void finish();
+
+ private:
+  std::string path_;
+  bool svg_;
+  double scale_;
+  cairo_surface_t* surface_ = nullptr;
+  cairo_t* cr_ = nullptr;
+  bool finished_ = false;
+};
+
+}  // namespace mamp::render

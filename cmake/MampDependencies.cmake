@@ -1,0 +1,28 @@
+# All dependencies come from Debian 12 packages (scripts/install-deps.sh installs them).
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
+find_package(fcl REQUIRED)
+find_package(ccd REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Debian's OMPL config only sets variables; wrap them in a target. Never use `pkg-config ompl`:
+# it forces -std=c++14.
+find_package(ompl REQUIRED)
+if(NOT TARGET mamp::ompl)
+  add_library(mamp::ompl INTERFACE IMPORTED)
+  set_target_properties(mamp::ompl PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+    INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES};Boost::serialization;Boost::filesystem;Boost::system")
+endif()
+
+if(MAMP_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(MAMP_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,50 @@
+// The arm state space shared by every planner: one arm is a compound of three SO(2) joints (angles
+// wrap; no joint limits), with a default projection onto the wrist position for the
+// projection-based planners (KPIECE, SBL, ...). Its validity checker: no collision with the other
+// arms, held at given configurations.
+#pragma once
+
+#include <atomic>
+
+#include <ompl/base/StateSpace.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include "mamp/core/scene_geometry.h"
+
+namespace mamp {
+
+class ArmStateSpace : public ompl::base::CompoundStateSpace {
+ public:
+  explicit ArmStateSpace(const Arm& arm);
+
+  void registerProjections() override;
+  const Arm& arm() const { return arm_; }
+
+ private:
+  Arm arm_;
+};
+
+ArmConfig armConfigOf(const ompl::base::State* state);
+void setArmConfig(ompl::base::State* state, const ArmConfig& q);
+
+class ArmValidityChecker : public ompl::base::StateValidityChecker {
+ public:
+  /// `arms` holds one configuration per scene arm; all but `arm` stay there.
+  ArmValidityChecker(ompl::base::SpaceInformation* si, SceneGeometryPtr geometry, int arm,
+                     std::vector<ArmConfig> arms);
+
+  bool isValid(const ompl::base::State* state) const override;
+  bool isValid(const ArmConfig& q) const;
+
+  int arm() const { return arm_; }
+  const std::vector<ArmConfig>& arms() const { return arms_; }
+  std::uint64_t checkCount() const { return checks_.load(std::memory_order_relaxed); }
+
+ private:
+  SceneGeometryPtr geometry_;
+  int arm_;
+  std::vector<ArmConfig> arms_;
+  mutable std::atomic<std::uint64_t> checks_{0};
+};
+
+}  // namespace mamp

@@ -1,0 +1,56 @@
+// A scene with its collision shapes built once, and the placement tests every later stage asks:
+// is an object inside the workspace, clear of the obstacles, clear of another object; do two
+// arms collide. Objects never collide with arms (the arms move in a plane above them).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "mamp/core/collision.h"
+#include "mamp/core/scene.h"
+
+namespace mamp {
+
+/// An object fixed at a pose: part of the "world" a query holds still.
+struct ObjectPlacement {
+  int object = -1;
+  Pose2 pose;
+};
+
+class SceneGeometry {
+ public:
+  explicit SceneGeometry(Scene scene);
+
+  const Scene& scene() const { return scene_; }
+  const CollisionShape& objectShape(int object) const { return objectShapes_[object]; }
+  const CollisionShape& obstacleShape(int obstacle) const { return obstacleShapes_[obstacle]; }
+
+  bool insideWorkspace(int object, const Pose2& pose) const;
+  /// Index of the first obstacle the object overlaps at `pose`, or -1.
+  int firstObstacleHit(int object, const Pose2& pose) const;
+  bool objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB) const;
+  /// Index into `world` of the first placed object hit, or -1.
+  int firstPlacementHit(int object, const Pose2& pose, const std::vector<ObjectPlacement>& world) const;
+
+  /// Inside the workspace, clear of every obstacle and of every placement in `world`.
+  bool objectPlacementFree(int object, const Pose2& pose, const std::vector<ObjectPlacement>& world) const;
+
+  bool armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const;
+  /// Index of the first other arm (configurations in `arms`, one per scene arm) that arm `a` at
+  /// `qa` collides with, or -1. Arms flagged in `ignore` (if given) are skipped.
+  int firstArmHit(int a, const ArmConfig& qa, const std::vector<ArmConfig>& arms,
+                  const std::vector<bool>* ignore = nullptr) const;
+
+  /// Rest configurations of every arm.
+  std::vector<ArmConfig> restConfigs() const;
+
+ private:
+  Scene scene_;
+  std::vector<CollisionShape> objectShapes_;
+  std::vector<CollisionShape> obstacleShapes_;
+  std::vector<Aabb2> obstacleBounds_;
+};
+
+using SceneGeometryPtr = std::shared_ptr<const SceneGeometry>;
+
+}  // namespace mamp

@@ -1,0 +1,92 @@
+#include "mamp/core/polygon.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mamp {
+
+double signedArea(const Polygon& polygon) {
+  const auto& v = polygon.vertices;
+  double twiceArea = 0.0;
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) twiceArea += cross(v[i], v[(i + 1) % n]);
+  return 0.5 * twiceArea;
+}
+
+Polygon counterClockwise(Polygon polygon) {
+  if (signedArea(polygon) < 0.0) std::reverse(polygon.vertices.begin(), polygon.vertices.end());
+  return polygon;
+}
+
+Vec2 centroid(const Polygon& polygon) {
+  const auto& v = polygon.vertices;
+  if (v.empty()) return Vec2::Zero();
+  const double area = signedArea(polygon);
+  if (std::abs(area) < 1e-15) {
+    Vec2 mean = Vec2::Zero();
+    for (const auto& p : v) mean += p;
+    return mean / static_cast<double>(v.size());
+  }
+  Vec2 sum = Vec2::Zero();
+  for (std::size_t i = 0, n = v.size(); i < n; ++i) {
+    const Vec2& p = v[i];
+    const Vec2& q = v[(i + 1) % n];
+    sum += (p + q) * cross(p, q);
+  }
+  return sum / (6.0 * area);
+}
+
+Aabb2 boundingBox(const Polygon& polygon) {
+  Aabb2 box;
+  for (const auto& p : polygon.vertices) box.expand(p);
+  return box;
+}
+
+Polygon transformed(const Polygon& polygon, const Pose2& pose) {
+  Polygon out;
+  out.vertices.reserve(polygon.vertices.size());
+  for (const auto& p : polygon.vertices) out.vertices.push_back(transformPoint(pose, p));
+  return out;
+}
+
+double boundingRadius(const Polygon& polygon, const Vec2& center) {
+  double radius = 0.0;
+  for (const auto& p : polygon.vertices) radius = std::max(radius, (p - center).norm());
+  return radius;
+}
+
+bool isConvex(const Polygon& polygon, double tolerance) {
+  const auto& v = polygon.vertices;
+  const std::size_t n = v.size();
+  if (n < 3) return false;
+  const double orientation = signedArea(polygon) >= 0.0 ? 1.0 : -1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % n];
+    const Vec2& c = v[(i + 2) % n];
+    if (orientation * cross(b - a, c - b) < -tolerance) return false;
+  }
+  return true;
+}
+
+bool containsPoint(const Polygon& polygon, const Vec2& point) {
+  const auto& v = polygon.vertices;
+  const std::size_t n = v.size();
+  int winding = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % n];
+    const double side = cross(b - a, point - a);
+    // On the edge itself: inside by convention.
+    if (std::abs(side) <= 1e-12 * std::max(1.0, (b - a).squaredNorm()) &&
+        (point - a).dot(point - b) <= 0.0)
+      return true;
+    if (a.y() <= point.y()) {
+      if (b.y() > point.y() && side > 0.0) ++winding;
+    } else if (b.y() <= point.y() && side < 0.0) {
+      --winding;
+    }
+  }
+  return winding != 0;
+}
+
+}  // namespace mamp

@@ -1,0 +1,122 @@
+#include "mamp/core/preliminary_checks.h"
+
+#include <algorithm>
+
+#include "mamp/core/grasping.h"
+
+namespace mamp {
+
+bool CheckReport::passed() const {
+  return std::all_of(results.begin(), results.end(), [](const CheckResult& r) { return r.passed; });
+}
+
+std::vector<CheckResult> CheckReport::failures() const {
+  std::vector<CheckResult> out;
+  std::copy_if(results.begin(), results.end(), std::back_inserter(out),
+               [](const CheckResult& r) { return !r.passed; });
+  return out;
+}
+
+namespace {
+
+enum class Placement { Initial, Goal };
+
+class Checker {
+ public:
+  Checker(const SceneGeometry& geometry, CheckReport& report)
+      : geometry_(geometry), scene_(geometry.scene()), report_(report) {}
+
+  void checkRest() {
+    const auto rest = geometry_.restConfigs();
+    for (std::size_t a = 0; a < rest.size(); ++a) {
+      const int hit = geometry_.firstArmHit(static_cast<int>(a), rest[a], rest);
+      if (hit > static_cast<int>(a)) {
+        add("arms", "rest configurations collision-free", false,
+            scene_.arms[a].name + " at rest collides with " + scene_.arms[hit].name + " at rest");
+        return;
+      }
+    }
+    add("arms", "rest configurations collision-free", true, "");
+  }
+
+  void checkObject(int object, Placement which) {
+    const MovableObject& obj = scene_.objects[object];
+    const std::string label = which == Placement::Goal ? "goal" : "initial";
+    if (which == Placement::Goal && !obj.goal) {
+      add(obj.name, "goal defined", false, "no goal pose given (in the scene file or on the command line)");
+      return;
+    }
+    const Pose2 pose = which == Placement::Goal ? *obj.goal : obj.initial;
+
+    const bool inside = geometry_.insideWorkspace(object, pose);
+    add(obj.name, label + " inside workspace", inside,
+        inside ? "" : "part of the object lies outside the workspace at " + formatPose(pose));
+
+    std::string collision;
+    if (const int hit = geometry_.firstObstacleHit(object, pose); hit >= 0)
+      collision = "overlaps obstacle '" + scene_.obstacles[hit].name + "'";
+    const auto others = placements(object, which);
+    if (const int hit = geometry_.firstPlacementHit(object, pose, others); collision.empty() && hit >= 0)
+      collision = "overlaps object '" + scene_.objects[others[hit].object].name + "' at its " + label;
+    add(obj.name, label + " collision-free", collision.empty(), collision);
+
+    if (scene_.arms.empty()) return;  // pure object-path problem: nothing grasps
+    const std::string why = graspFailure(object, pose);
+    add(obj.name, label + " graspable", why.empty(), why);
+  }
+
+ private:
+  std::vector<ObjectPlacement> placements(int except, Placement which) const {
+    std::vector<ObjectPlacement> out;
+    for (int i = 0; i < static_cast<int>(scene_.objects.size()); ++i) {
+      if (i == except) continue;
+      const auto& o = scene_.objects[i];
+      if (which == Placement::Goal && !o.goal) continue;
+      out.push_back({i, which == Placement::Goal ? *o.goal : o.initial});
+    }
+    return out;
+  }
+
+  /// Empty when the object is graspable at `pose` with the other arms at rest.
+  std::string graspFailure(int object, const Pose2& pose) const {
+    const MovableObject& obj = scene_.objects[object];
+    if (isGraspable(geometry_, object, pose, geometry_.restConfigs())) return "";
+    // Say whether reach or arm-arm collision is the obstacle.
+    int reachable = 0;
+    for (const auto& arm : scene_.arms)
+      for (const auto& g : obj.grasps)
+        if (canReach(arm, transformPoint(pose, g))) ++reachable;
+    if (obj.armsRequired == 1) {
+      return reachable == 0 ? "no arm reaches any of its grasp points"
+                            : "every arm that reaches a grasp point collides with another arm";
+    }
+    return "no two distinct arms reach two distinct grasp points without colliding";
+  }
+
+  static std::string formatPose(const Pose2& p) {
+    return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.theta) + "]";
+  }
+
+  void add(const std::string& subject, const std::string& check, bool passed, const std::string& detail) {
+    report_.results.push_back({subject, check, passed, passed ? std::string() : detail});
+  }
+
+  const SceneGeometry& geometry_;
+  const Scene& scene_;
+  CheckReport& report_;
+};
+
+}  // namespace
+
+CheckReport runPreliminaryChecks(const SceneGeometry& geometry) {
+  CheckReport report;
+  Checker checker(geometry, report);
+  if (!geometry.scene().arms.empty()) checker.checkRest();
+  for (int i = 0; i < static_cast<int>(geometry.scene().objects.size()); ++i) {
+    checker.checkObject(i, Placement::Initial);
+    checker.checkObject(i, Placement::Goal);
+  }
+  return report;
+}
+
+}  // namespace mamp

@@ -1,0 +1,85 @@
+#include "mamp/core/scene_geometry.h"
+
+#include "mamp/core/arm_kinematics.h"
+
+namespace mamp {
+
+SceneGeometry::SceneGeometry(Scene scene) : scene_(std::move(scene)) {
+  for (const auto& object : scene_.objects) objectShapes_.emplace_back(object.polygon);
+  for (const auto& obstacle : scene_.obstacles) {
+    obstacleShapes_.emplace_back(obstacle.polygon);
+    obstacleBounds_.push_back(boundingBox(obstacle.polygon));
+  }
+}
+
+bool SceneGeometry::insideWorkspace(int object, const Pose2& pose) const {
+  // A convex box contains a polygon exactly when it contains all its vertices.
+  for (const auto& v : objectShapes_[object].polygon().vertices)
+    if (!scene_.workspace.contains(transformPoint(pose, v))) return false;
+  return true;
+}
+
+int SceneGeometry::firstObstacleHit(int object, const Pose2& pose) const {
+  const CollisionShape& shape = objectShapes_[object];
+  const Aabb2 bounds = shape.bounds(pose);
+  for (std::size_t i = 0; i < obstacleShapes_.size(); ++i) {
+    if (!bounds.overlaps(obstacleBounds_[i])) continue;
+    if (shapesCollide(shape, pose, obstacleShapes_[i], Pose2{})) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool SceneGeometry::objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB) const {
+  const CollisionShape& shapeA = objectShapes_[a];
+  const CollisionShape& shapeB = objectShapes_[b];
+  const double reach = shapeA.boundingRadius() + shapeB.boundingRadius();
+  if ((poseA.position() - poseB.position()).squaredNorm() > reach * reach) return false;
+  return shapesCollide(shapeA, poseA, shapeB, poseB);
+}
+
+int SceneGeometry::firstPlacementHit(int object, const Pose2& pose,
+                                     const std::vector<ObjectPlacement>& world) const {
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    if (world[i].object == object) continue;
+    if (objectsCollide(object, pose, world[i].object, world[i].pose)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool SceneGeometry::objectPlacementFree(int object, const Pose2& pose,
+                                        const std::vector<ObjectPlacement>& world) const {
+  return insideWorkspace(object, pose) && firstObstacleHit(object, pose) < 0 &&
+         firstPlacementHit(object, pose, world) < 0;
+}
+
+bool SceneGeometry::armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const {
+  const Arm& armA = scene_.arms[a];
+  const Arm& armB = scene_.arms[b];
+  // Bases farther apart than both reaches plus the link widths can never meet.
+  const double reach = armA.link1 + armA.link2 + armB.link1 + armB.link2 +
+                       0.5 * (armA.linkWidth + armB.linkWidth);
+  if ((armA.base - armB.base).squaredNorm() > reach * reach) return false;
+  const auto linksA = linkCapsules(armA, qa);
+  const auto linksB = linkCapsules(armB, qb);
+  for (const auto& la : linksA)
+    for (const auto& lb : linksB)
+      if (capsulesCollide(la, lb)) return true;
+  return false;
+}
+
+int SceneGeometry::firstArmHit(int a, const ArmConfig& qa, const std::vector<ArmConfig>& arms,
+                               const std::vector<bool>* ignore) const {
+  for (std::size_t b = 0; b < arms.size(); ++b) {
+    if (static_cast<int>(b) == a || (ignore && (*ignore)[b])) continue;
+    if (armsCollide(a, qa, static_cast<int>(b), arms[b])) return static_cast<int>(b);
+  }
+  return -1;
+}
+
+std::vector<ArmConfig> SceneGeometry::restConfigs() const {
+  std::vector<ArmConfig> rest;
+  for (const auto& arm : scene_.arms) rest.push_back(arm.rest);
+  return rest;
+}
+
+}  // namespace mamp

@@ -1,0 +1,89 @@
+#include "mamp/core/swept_motion_validator.h"
+
+#include <cmath>
+
+#include <ompl/base/SpaceInformation.h>
+
+namespace mamp {
+
+namespace ob = ompl::base;
+
+SweptMotionValidator::SweptMotionValidator(ob::SpaceInformation* si, double maxStep,
+                                           DisplacementBound bound)
+    : ob::MotionValidator(si), maxStep_(maxStep), bound_(std::move(bound)) {}
+
+unsigned int SweptMotionValidator::stepCount(const ob::State* s1, const ob::State* s2) const {
+  const double steps = std::ceil(bound_(s1, s2) / maxStep_);
+  return steps < 1.0 ? 1u : static_cast<unsigned int>(steps);
+}
+
+bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  // As in OMPL, s1 is assumed valid; s2 is checked first because failures cluster at the end.
+  if (!si_->isValid(s2)) {
+    ++invalid_;
+    return false;
+  }
+  const unsigned int n = stepCount(s1, s2);
+  if (n > 1) {
+    ob::State* probe = borrowState();
+    bool valid = true;
+    for (unsigned int i = 1; i < n && valid; ++i) {
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
+      valid = si_->isValid(probe);
+    }
+    returnState(probe);
+    if (!valid) {
+      ++invalid_;
+      return false;
+    }
+  }
+  ++valid_;
+  return true;
+}
+
+bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                       std::pair<ob::State*, double>& lastValid) const {
+  const unsigned int n = stepCount(s1, s2);
+  ob::State* probe = borrowState();
+  bool valid = true;
+  unsigned int i = 1;
+  for (; i <= n; ++i) {
+    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
+    if (!si_->isValid(probe)) {
+      valid = false;
+      break;
+    }
+  }
+  if (!valid) {
+    lastValid.second = static_cast<double>(i - 1) / n;
+    if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+    ++invalid_;
+  } else {
+    ++valid_;
+  }
+  returnState(probe);
+  return valid;
+}
+
+SweptMotionValidator::~SweptMotionValidator() {
+  for (ob::State* state : spare_) si_->freeState(state);
+}
+
+ob::State* SweptMotionValidator::borrowState() const {
+  {
+    std::lock_guard<std::mutex> lock(spareMutex_);
+    if (!spare_.empty()) {
+      ob::State* state = spare_.back();
+      spare_.pop_back();
+      return state;
+    }
+  }
+  return si_->allocState();
+}
+
+void SweptMotionValidator::returnState(ob::State* state) const {
+  std::lock_guard<std::mutex> lock(spareMutex_);
+  spare_.push_back(state);
+}
+
+}  // namespace mamp

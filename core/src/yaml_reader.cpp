@@ -1,0 +1,166 @@
+#include "mamp/core/yaml_reader.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace mamp {
+
+namespace {
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    default:
+      return "nothing";
+  }
+}
+}  // namespace
+
+YAML::Node YamlReader::parse(const std::string& text) const {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_, e.mark.is_null() ? 0 : e.mark.line + 1,
+                     e.mark.is_null() ? 0 : e.mark.column + 1, "malformed YAML: " + e.msg);
+  }
+}
+
+YAML::Node YamlReader::parseFile() const {
+  std::ifstream in(file_);
+  if (!in) throw InputError(file_, 0, 0, "cannot open the file for reading");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parse(buffer.str());
+}
+
+void YamlReader::fail(const YAML::Node& at, const std::string& problem) const {
+  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+  if (mark.is_null()) throw InputError(file_, 0, 0, problem);
+  throw InputError(file_, mark.line + 1, mark.column + 1, problem);
+}
+
+void YamlReader::expectMapping(const YAML::Node& node, const std::string& what,
+                               const std::vector<std::string>& allowed) const {
+  if (!node.IsMap()) fail(node, what + " must be a mapping, found " + describe(node));
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string message = "unknown key '" + key + "' in " + what;
+    const std::string suggestion = nearestName(key, allowed);
+    if (!suggestion.empty()) {
+      message += "; did you mean '" + suggestion + "'?";
+    } else {
+      message += "; valid keys:";
+      for (const auto& k : allowed) message += " " + k;
+    }
+    fail(entry.first, message);
+  }
+}
+
+void YamlReader::expectSequence(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsSequence()) fail(node, what + " must be a list, found " + describe(node));
+}
+
+YAML::Node YamlReader::require(const YAML::Node& mapping, const std::string& key,
+                               const std::string& what) const {
+  const YAML::Node value = mapping[key];
+  if (!value.IsDefined()) fail(mapping, "missing key '" + key + "' in " + what);
+  return value;
+}
+
+double YamlReader::number(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, what + " must be a number, found " + describe(node));
+  const std::string& text = node.Scalar();
+  double value = 0.0;
+  std::size_t used = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  // YAML spells infinity and NaN as .inf and .nan; both are refused below as well.
+  if (text == ".inf" || text == "-.inf" || text == ".nan" || text == ".NaN")
+    fail(node, what + " must be a finite number, found " + text);
+  if (used == 0 || used != text.size())
+    fail(node, what + " must be a number, found " + describe(node));
+  if (!std::isfinite(value)) fail(node, what + " must be a finite number, found " + text);
+  return value;
+}
+
+double YamlReader::positiveNumber(const YAML::Node& node, const std::string& what) const {
+  const double value = number(node, what);
+  if (value <= 0.0) fail(node, what + " must be positive, found " + node.Scalar());
+  return value;
+}
+
+long long YamlReader::integer(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, what + " must be an integer, found " + describe(node));
+  const std::string& text = node.Scalar();
+  std::size_t used = 0;
+  long long value = 0;
+  try {
+    value = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size())
+    fail(node, what + " must be an integer, found " + describe(node));
+  return value;
+}
+
+bool YamlReader::boolean(const YAML::Node& node, const std::string& what) const {
+  bool value = false;
+  if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+    fail(node, what + " must be true or false, found " + describe(node));
+  return value;
+}
+
+std::string YamlReader::string(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar() || node.Scalar().empty())
+    fail(node, what + " must be a non-empty string, found " + describe(node));
+  return node.Scalar();
+}
+
+std::string YamlReader::scalarText(const YAML::Node& node, const std::string& what) const {
+  if (!node.IsScalar()) fail(node, what + " must be a single value, found " + describe(node));
+  return node.Scalar();
+}
+
+std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::string& what,
+                                        std::size_t expectedCount) const {
+  if (!node.IsSequence() || node.size() != expectedCount)
+    fail(node, what + " must be a list of " + std::to_string(expectedCount) + " numbers, found " +
+                   (node.IsSequence() ? "a list of " + std::to_string(node.size())
+                                      : describe(node)));
+  std::vector<double> values;
+  for (std::size_t i = 0; i < node.size(); ++i)
+    values.push_back(number(node[i], what + " element " + std::to_string(i)));
+  return values;
+}
+
+Vec2 YamlReader::point(const YAML::Node& node, const std::string& what) const {
+  const auto v = numbers(node, what + " (a point [x, y])", 2);
+  return {v[0], v[1]};
+}
+
+Pose2 YamlReader::pose(const YAML::Node& node, const std::string& what) const {
+  const auto v = numbers(node, what + " (a pose [x, y, theta])", 3);
+  return {v[0], v[1], v[2]};
+}
+
+std::vector<Vec2> YamlReader::points(const YAML::Node& node, const std::string& what) const {
+  expectSequence(node, what);
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.push_back(point(node[i], what + " point " + std::to_string(i)));
+  return out;
+}
+
+}  // namespace mamp

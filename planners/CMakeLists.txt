@@ -1,0 +1,1 @@
+# mamp_planners (see issue: PotentialField planner)
