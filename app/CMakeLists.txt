@@ -12,9 +12,12 @@ add_executable(mamp
   main.cpp
   cli/check_command.cpp
   cli/commands.cpp
+  cli/planners_command.cpp
+  cli/planning_options.cpp
+  cli/query_command.cpp
   cli/render_command.cpp
   cli/scene_options.cpp
 )
 target_include_directories(mamp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mamp PRIVATE mamp_render mamp_core CLI11::CLI11)
+target_link_libraries(mamp PRIVATE mamp_render mamp_planners mamp_core CLI11::CLI11)
 mamp_set_warnings(mamp)

@@ -19,3 +19,4 @@ endfunction()
 
 mamp_add_test_suite(mamp_core_tests core mamp_core Boost::boost)
 mamp_add_test_suite(mamp_app_tests app mamp_core)
+mamp_add_test_suite(mamp_planners_tests planners mamp_planners mamp_core)

@@ -4,11 +4,15 @@ namespace mamp::cli {
 
 std::unique_ptr<Command> makeCheckCommand();
 std::unique_ptr<Command> makeRenderCommand();
+std::unique_ptr<Command> makeQueryCommand();
+std::unique_ptr<Command> makePlannersCommand();
 
 std::vector<std::unique_ptr<Command>> makeCommands() {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(makeCheckCommand());
   commands.push_back(makeRenderCommand());
+  commands.push_back(makeQueryCommand());
+  commands.push_back(makePlannersCommand());
   return commands;
 }
 

@@ -1,10 +1,13 @@
 // `mamp render scene.yaml -o out.png|out.svg`: a picture of the scene in the paper's style.
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
+#include "mamp/core/input_error.h"
 #include "render/scene_painter.h"
 
 namespace mamp::cli {
@@ -22,9 +25,23 @@ class RenderCommand : public Command {
   }
   int run() override {
     const Scene scene = scene_.load();
-    render::Canvas canvas(scene.workspace, render::defaultScale(scene, width_), output_);
-    render::paintScene(canvas, scene);
-    canvas.finish();
+    // The canvas throws std::runtime_error, naming the path, when the output file cannot be
+    // created or written: that is a bad -o value (exit code 2), not an internal error.
+    const auto badOutput = [](const std::runtime_error& e) {
+      return InputError("--output", 0, 0, e.what());
+    };
+    std::optional<render::Canvas> canvas;
+    try {
+      canvas.emplace(scene.workspace, render::defaultScale(scene, width_), output_);
+    } catch (const std::runtime_error& e) {
+      throw badOutput(e);
+    }
+    render::paintScene(*canvas, scene);
+    try {
+      canvas->finish();
+    } catch (const std::runtime_error& e) {
+      throw badOutput(e);
+    }
     std::cout << "wrote " << output_ << "\n";
     return kSuccess;
   }

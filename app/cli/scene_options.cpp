@@ -31,8 +31,9 @@ Scene SceneOptions::load() const {
     }
     std::istringstream values(spec.substr(equals + 1));
     double v[3];
-    char comma = 0;
-    if (!(values >> v[0] >> comma >> v[1] >> comma >> v[2]) || !values.eof())
+    char comma1 = 0, comma2 = 0;
+    if (!(values >> v[0] >> comma1 >> v[1] >> comma2 >> v[2]) || comma1 != ',' || comma2 != ',' ||
+        !(values >> std::ws).eof())
       fail("expected three numbers x,y,theta after '='");
     const Pose2 goal{v[0], v[1], v[2]};
     if (!exact::polygonWithinBox(transformed(scene.objects[object].polygon, goal), scene.workspace))

@@ -33,6 +33,8 @@ std::optional<std::string> polygonDefect(const Polygon& polygon) {
       return "repeats vertex " + std::to_string((i + 1) % polygon.size()) + " (zero-length edge)";
   }
   const BgPolygon boostPolygon = toBoost(polygon);
+  // Crossing edges first: a symmetric bow-tie has zero signed area but is not collinear.
+  if (bg::intersects(boostPolygon)) return "is self-intersecting (two of its edges cross)";
   const double area = bg::area(boostPolygon);
   const Aabb2 box = boundingBox(polygon);
   const double scale = std::max(box.width(), box.height());

@@ -1,7 +1,12 @@
 #include "mamp/core/yaml_reader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace mamp {
@@ -21,6 +26,18 @@ std::string describe(const YAML::Node& node) {
       return "nothing";
   }
 }
+
+/// YAML's spellings of infinity and not-a-number: .inf, .Inf, .INF (optionally signed) and .nan,
+/// .NaN, .NAN.
+bool isYamlNonFinite(const std::string& text) {
+  std::string body = text;
+  if (!body.empty() && (body[0] == '+' || body[0] == '-')) body.erase(0, 1);
+  for (const char* word : {".inf", ".Inf", ".INF"})
+    if (body == word) return true;
+  for (const char* word : {".nan", ".NaN", ".NAN"})
+    if (text == word) return true;
+  return false;
+}
 }  // namespace
 
 YAML::Node YamlReader::parse(const std::string& text) const {
@@ -33,15 +50,27 @@ YAML::Node YamlReader::parse(const std::string& text) const {
 }
 
 YAML::Node YamlReader::parseFile() const {
-  std::ifstream in(file_);
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(file_, ec);
+  if (status.type() == std::filesystem::file_type::not_found)
+    throw InputError(file_, 0, 0, "no such file; expected an existing YAML file");
+  if (status.type() == std::filesystem::file_type::directory)
+    throw InputError(file_, 0, 0, "is a directory; expected a YAML file");
+  std::ifstream in(file_, std::ios::binary);
   if (!in) throw InputError(file_, 0, 0, "cannot open the file for reading");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  if (in.bad()) throw InputError(file_, 0, 0, "cannot read the file");
   return parse(buffer.str());
 }
 
 void YamlReader::fail(const YAML::Node& at, const std::string& problem) const {
-  const YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+  YAML::Mark mark = at.IsDefined() ? at.Mark() : YAML::Mark::null_mark();
+  // An empty value (`key:` and nothing) is marked where the next token starts, often on a later
+  // line; point at its key instead.
+  if (at.IsDefined() && at.IsNull())
+    for (const auto& [value, keyMark] : nullValueKeys_)
+      if (value.is(at)) mark = keyMark;
   if (mark.is_null()) throw InputError(file_, 0, 0, problem);
   throw InputError(file_, mark.line + 1, mark.column + 1, problem);
 }
@@ -49,8 +78,15 @@ void YamlReader::fail(const YAML::Node& at, const std::string& problem) const {
 void YamlReader::expectMapping(const YAML::Node& node, const std::string& what,
                                const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) fail(node, what + " must be a mapping, found " + describe(node));
+  std::set<std::string> seen;
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      fail(entry.first,
+           "a key in " + what + " must be a plain name, found " + describe(entry.first));
+    const std::string key = entry.first.Scalar();
+    if (!seen.insert(key).second)
+      fail(entry.first,
+           "duplicate key '" + key + "' in " + what + "; each key may appear only once");
     if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
     std::string message = "unknown key '" + key + "' in " + what;
     const std::string suggestion = nearestName(key, allowed);
@@ -72,23 +108,26 @@ YAML::Node YamlReader::require(const YAML::Node& mapping, const std::string& key
                                const std::string& what) const {
   const YAML::Node value = mapping[key];
   if (!value.IsDefined()) fail(mapping, "missing key '" + key + "' in " + what);
+  if (value.IsNull()) {
+    for (const auto& entry : mapping)
+      if (entry.first.IsScalar() && entry.first.Scalar() == key)
+        nullValueKeys_.emplace_back(value, entry.first.Mark());
+  }
   return value;
 }
 
 double YamlReader::number(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, what + " must be a number, found " + describe(node));
   const std::string& text = node.Scalar();
-  double value = 0.0;
-  std::size_t used = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  // YAML spells infinity and NaN as .inf and .nan; both are refused below as well.
-  if (text == ".inf" || text == "-.inf" || text == ".nan" || text == ".NaN")
-    fail(node, what + " must be a finite number, found " + text);
-  if (used == 0 || used != text.size())
+  // YAML spells infinity and NaN as .inf and .nan (in three cases, optionally signed).
+  if (isYamlNonFinite(text)) fail(node, what + " must be a finite number, found " + text);
+  // strtod, unlike stod, gives infinity on overflow (1e999) instead of throwing, so that such
+  // values are reported as non-finite below. It skips leading blanks, which are not numbers here.
+  char* end = nullptr;
+  const double value = text.empty() || std::isspace(static_cast<unsigned char>(text[0]))
+                           ? 0.0
+                           : std::strtod(text.c_str(), &end);
+  if (end == nullptr || end == text.c_str() || end != text.c_str() + text.size())
     fail(node, what + " must be a number, found " + describe(node));
   if (!std::isfinite(value)) fail(node, what + " must be a finite number, found " + text);
   return value;

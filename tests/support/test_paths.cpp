@@ -8,7 +8,17 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <ompl/util/Console.h>
+
 namespace mamp::test {
+
+namespace {
+// OMPL logs at debug level by default; tests only want its warnings and errors.
+const bool kQuietOmpl = [] {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  return true;
+}();
+}  // namespace
 
 std::string sourcePath(const std::string& relative) {
   return std::string(MAMP_SOURCE_DIR) + "/" + relative;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -30,7 +31,8 @@ class YamlReader {
   void expectMapping(const YAML::Node& node, const std::string& what,
                      const std::vector<std::string>& allowed) const;
   void expectSequence(const YAML::Node& node, const std::string& what) const;
-  /// The value under `key`; a missing key is reported at the mapping.
+  /// The value under `key`; a missing key is reported at the mapping, and errors about an empty
+  /// value under it at the key.
   YAML::Node require(const YAML::Node& mapping, const std::string& key,
                      const std::string& what) const;
 
@@ -49,6 +51,8 @@ class YamlReader {
 
  private:
   std::string file_;
+  // Null values handed out by require(), with the position of their key (see fail()).
+  mutable std::vector<std::pair<YAML::Node, YAML::Mark>> nullValueKeys_;
 };
 
 }  // namespace mamp

@@ -1,0 +1,42 @@
+// Validity of grid cell centres, each asked of the SpaceInformation at most once per query. Shared
+// by the search and by potentials that scan the grid, so no cell is ever checked twice.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "mamp/planners/state_grid.h"
+
+namespace mamp::planners {
+
+class CellValidity {
+ public:
+  CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si)
+      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.allocState()) {}
+  ~CellValidity() { si_.freeState(probe_); }
+  CellValidity(const CellValidity&) = delete;
+  CellValidity& operator=(const CellValidity&) = delete;
+
+  bool valid(std::size_t cell) {
+    std::uint8_t& k = known_[cell];
+    if (k == kUnknown) {
+      grid_.cellCenter(cell, probe_);
+      k = si_.isValid(probe_) ? kValid : kInvalid;
+      ++checks_;
+    }
+    return k == kValid;
+  }
+  std::uint64_t checks() const { return checks_; }
+
+ private:
+  static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2;
+  const StateGrid& grid_;
+  const ompl::base::SpaceInformation& si_;
+  std::vector<std::uint8_t> known_;
+  ompl::base::State* probe_;
+  std::uint64_t checks_ = 0;
+};
+
+}  // namespace mamp::planners

@@ -1,0 +1,66 @@
+// A regular grid laid over an OMPL state space: SE(2) into x, y, theta cells, each SO(2) joint into
+// cells, each real-vector dimension into cells; angles wrap. The potential-field planner searches
+// it. Cells are numbered row-major; neighbours are the 2d cells one step away along one axis.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include <ompl/base/StateSpace.h>
+
+namespace mamp::planners {
+
+struct GridResolution {
+  unsigned positionCells = 128;  // per real-vector dimension (including SE(2)'s x and y)
+  unsigned thetaCells = 64;      // the SO(2) part of an SE(2) space
+  unsigned jointCells = 64;      // every other SO(2) (arm joints)
+};
+
+struct GridAxis {
+  double low = 0.0;
+  double high = 0.0;
+  unsigned cells = 1;
+  bool wraps = false;
+
+  double cellWidth() const { return (high - low) / cells; }
+};
+
+class StateGrid {
+ public:
+  static constexpr std::size_t kNoCell = std::numeric_limits<std::size_t>::max();
+
+  /// Throws std::invalid_argument for spaces other than SE(2), SO(2), real vectors and their
+  /// compounds.
+  StateGrid(const ompl::base::StateSpacePtr& space, const GridResolution& resolution);
+
+  std::size_t cellCount() const { return cellCount_; }
+  unsigned dimension() const { return static_cast<unsigned>(axes_.size()); }
+  const std::vector<GridAxis>& axes() const { return axes_; }
+  /// 2 * dimension(): direction 2k steps axis k down, 2k + 1 steps it up.
+  unsigned directionCount() const { return 2 * dimension(); }
+
+  std::size_t cellOf(const ompl::base::State* state) const;
+  /// Writes the centre of `cell` into `state`.
+  void cellCenter(std::size_t cell, ompl::base::State* state) const;
+  /// The cell one step along `direction`, or kNoCell past a non-wrapping edge.
+  std::size_t neighbour(std::size_t cell, unsigned direction) const;
+  static unsigned opposite(unsigned direction) { return direction ^ 1u; }
+  /// Cells differing by at most one step on every axis (wrapping), the cell itself included.
+  bool adjacentOrSame(std::size_t a, std::size_t b) const;
+
+ private:
+  void addAxes(const ompl::base::StateSpace* space, bool insideSE2, const GridResolution& resolution);
+  unsigned coordinate(std::size_t cell, unsigned axis) const {
+    return static_cast<unsigned>((cell / strides_[axis]) % axes_[axis].cells);
+  }
+
+  ompl::base::StateSpacePtr space_;
+  std::vector<GridAxis> axes_;
+  std::vector<std::size_t> strides_;
+  std::size_t cellCount_ = 0;
+  mutable std::vector<double> scratch_;  // reals of one state; the planner is single-threaded
+};
+
+}  // namespace mamp::planners

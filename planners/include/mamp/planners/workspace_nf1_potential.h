@@ -1,0 +1,51 @@
+// The potential of Barraquand and Latombe for a rigid body: NF1 navigation functions computed on a
+// workspace bitmap (obstacles and the objects held still rasterised) from the goal positions of
+// two control points of the body, combined by an arbitration function:
+//   sum:          U(q) = V1(a1(q)) + V2(a2(q))
+//   min_eps_max:  U(q) = min_i Vi(ai(q)) + epsilon * max_i Vi(ai(q))
+// Control points: the two ends of the body's principal axis, pulled 20 % towards its centroid
+// (and further if needed) so that they lie inside the body. Far-apart points pin the orientation
+// down best, and inside points are free whenever the body is, so their NF1 values exist along
+// any valid path.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "mamp/core/occupancy_bitmap.h"
+#include "mamp/core/rigid_body_workspace.h"
+#include "mamp/planners/grid_potential.h"
+#include "mamp/planners/nf1.h"
+
+namespace mamp::planners {
+
+enum class Arbitration { Sum, MinPlusEpsilonMax };
+
+class WorkspaceNf1Potential : public GridPotential {
+ public:
+  /// `bitmapCells`: cells along the workspace's longer side (square cells).
+  WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsigned bitmapCells, Arbitration arbitration,
+                        double epsilon);
+
+  std::string name() const override { return "workspace_nf1"; }
+  bool prepare(const StateGrid& grid, const ompl::base::SpaceInformationPtr& si, CellValidity& validity,
+               const ompl::base::State* goal, const ompl::base::PlannerTerminationCondition& ptc) override;
+  double value(std::size_t cell, const ompl::base::State* state) const override;
+
+  const std::vector<Vec2>& controlPoints() const { return controlPoints_; }
+  const OccupancyBitmap& bitmap() const { return bitmap_; }
+  const std::vector<Nf1Field>& fields() const { return fields_; }
+
+  static std::vector<Vec2> chooseControlPoints(const Polygon& body);
+
+ private:
+  RigidBodyWorkspace workspace_;
+  OccupancyBitmap bitmap_;
+  Arbitration arbitration_;
+  double epsilon_;
+  std::vector<Vec2> controlPoints_;
+  std::vector<Nf1Field> fields_;
+  std::vector<double> unreachedPenalty_;
+};
+
+}  // namespace mamp::planners

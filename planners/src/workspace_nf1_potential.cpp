@@ -1,0 +1,113 @@
+#include "mamp/planners/workspace_nf1_potential.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mamp/core/convex_decomposition.h"
+#include "mamp/core/object_space.h"
+
+namespace mamp::planners {
+
+namespace ob = ompl::base;
+
+namespace {
+
+OccupancyBitmap makeBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells) {
+  const Aabb2& area = workspace.workspace;
+  const double cell = std::max(area.width(), area.height()) / bitmapCells;
+  const int cellsX = std::max(1, static_cast<int>(std::ceil(area.width() / cell - 1e-9)));
+  const int cellsY = std::max(1, static_cast<int>(std::ceil(area.height() / cell - 1e-9)));
+  OccupancyBitmap bitmap(area, cellsX, cellsY);
+  for (const auto& obstacle : workspace.staticObstacles) bitmap.rasterize(obstacle);
+  return bitmap;
+}
+
+/// Principal direction of the polygon's area (second moments about `center`).
+Vec2 principalAxis(const Polygon& anyOrientation, const Vec2& center) {
+  const Polygon body = counterClockwise(anyOrientation);  // the moment sums flip sign otherwise
+  double ixx = 0, iyy = 0, ixy = 0;
+  const auto& v = body.vertices;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2 p = v[i] - center, q = v[(i + 1) % v.size()] - center;
+    const double c = cross(p, q);
+    ixx += c * (p.y() * p.y() + p.y() * q.y() + q.y() * q.y());
+    iyy += c * (p.x() * p.x() + p.x() * q.x() + q.x() * q.x());
+    ixy += c * (p.x() * q.y() + 2 * p.x() * p.y() + 2 * q.x() * q.y() + q.x() * p.y());
+  }
+  // Second moments of x and y (up to a common factor): Sxx ~ iyy, Syy ~ ixx, Sxy ~ ixy / 2.
+  const double sxx = iyy, syy = ixx, sxy = 0.5 * ixy;
+  const double spread = std::hypot(sxx - syy, 2 * sxy);
+  if (spread <= 1e-9 * std::abs(sxx + syy)) {
+    // Isotropic (square, regular polygon): use the direction of the farthest vertex.
+    Vec2 far = v.front() - center;
+    for (const auto& p : v)
+      if ((p - center).squaredNorm() > far.squaredNorm() + 1e-12) far = p - center;
+    return far.normalized();
+  }
+  const double angle = 0.5 * std::atan2(2 * sxy, sxx - syy);
+  return {std::cos(angle), std::sin(angle)};
+}
+
+}  // namespace
+
+std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body) {
+  Vec2 center = centroid(body);
+  if (!containsPoint(body, center)) {
+    // Non-convex body with its centroid outside: use the largest convex piece's centroid.
+    const auto pieces = convexDecomposition(body);
+    const auto largest = std::max_element(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) {
+      return std::abs(signedArea(a)) < std::abs(signedArea(b));
+    });
+    center = centroid(*largest);
+  }
+  const Vec2 axis = principalAxis(body, center);
+  double low = 0.0, high = 0.0;
+  for (const auto& p : body.vertices) {
+    low = std::min(low, (p - center).dot(axis));
+    high = std::max(high, (p - center).dot(axis));
+  }
+  std::vector<Vec2> points;
+  for (double reach : {high, low}) {
+    Vec2 point = center + 0.8 * reach * axis;
+    for (int i = 0; i < 20 && !containsPoint(body, point); ++i) point = center + 0.8 * (point - center);
+    if (!containsPoint(body, point)) point = center;
+    points.push_back(point);
+  }
+  return points;
+}
+
+WorkspaceNf1Potential::WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsigned bitmapCells,
+                                             Arbitration arbitration, double epsilon)
+    : workspace_(std::move(workspace)),
+      bitmap_(makeBitmap(workspace_, bitmapCells)),
+      arbitration_(arbitration),
+      epsilon_(epsilon),
+      controlPoints_(chooseControlPoints(workspace_.body)) {}
+
+bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformationPtr&, CellValidity&,
+                                    const ob::State* goal, const ob::PlannerTerminationCondition&) {
+  const Pose2 goalPose = poseOf(goal);
+  fields_.clear();
+  unreachedPenalty_.clear();
+  for (const auto& point : controlPoints_) {
+    fields_.emplace_back(bitmap_, transformPoint(goalPose, point));
+    // A control point in a blocked or cut-off bitmap cell ranks below every fully reached pose.
+    unreachedPenalty_.push_back(2.0 * fields_.back().maxReached() + 2.0);
+  }
+  return true;
+}
+
+double WorkspaceNf1Potential::value(std::size_t, const ob::State* state) const {
+  const Pose2 pose = poseOf(state);
+  double sum = 0.0, low = std::numeric_limits<double>::infinity(), high = 0.0;
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    const std::uint32_t raw = fields_[i].at(transformPoint(pose, controlPoints_[i]));
+    const double v = raw == Nf1Field::kUnreached ? unreachedPenalty_[i] : static_cast<double>(raw);
+    sum += v;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+  return arbitration_ == Arbitration::Sum ? sum : low + epsilon_ * high;
+}
+
+}  // namespace mamp::planners

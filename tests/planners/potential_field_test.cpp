@@ -1,0 +1,217 @@
+#include "mamp/planners/potential_field.h"
+
+#include <gtest/gtest.h>
+
+#include <deque>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "mamp/core/arm_space.h"
+#include "mamp/planners/grid_nf1_potential.h"
+#include "mamp/planners/workspace_nf1_potential.h"
+#include "support/object_query.h"
+
+namespace mamp::planners {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+struct PfRun {
+  std::shared_ptr<PotentialField> planner;
+  ob::PlannerStatus status;
+  std::shared_ptr<og::PathGeometric> path;
+};
+
+PfRun runPf(const test::ObjectQuery& q, double seconds = 30.0, std::function<void(PotentialField&)> tune = {}) {
+  PfRun run;
+  run.planner = std::make_shared<PotentialField>(q.si);
+  if (tune) tune(*run.planner);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(q.si);
+  pdef->setStartAndGoalStates(q.start->get(), q.goal->get());
+  run.planner->setProblemDefinition(pdef);
+  run.planner->setup();
+  run.status = run.planner->solve(ob::timedPlannerTerminationCondition(seconds));
+  if (run.status == ob::PlannerStatus::EXACT_SOLUTION)
+    run.path = std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
+  return run;
+}
+
+/// Every state valid and every segment accepted by the shared motion validator; ends match.
+void expectValidPath(const test::ObjectQuery& q, og::PathGeometric& path) {
+  ASSERT_GE(path.getStateCount(), 2u);
+  EXPECT_EQ(q.si->distance(path.getState(0), q.start->get()), 0.0);
+  EXPECT_EQ(q.si->distance(path.getStates().back(), q.goal->get()), 0.0);
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) EXPECT_TRUE(q.si->isValid(path.getState(i))) << i;
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    EXPECT_TRUE(q.si->checkMotion(path.getState(i), path.getState(i + 1))) << i;
+}
+
+TEST(PotentialField, SolvesANarrowBendingCorridor) {
+  const auto q = test::makeObjectQuery("tests/data/scenes/corridor.yaml", "block");
+  const PfRun run = runPf(q);
+  ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *run.path);
+  EXPECT_FALSE(run.planner->provedInfeasible());
+  EXPECT_GT(run.planner->expandedCells(), 10u);  // no straight shot through the walls
+  EXPECT_EQ(run.planner->potential()->name(), "workspace_nf1");
+}
+
+TEST(PotentialField, EscapesABugTrap) {
+  const auto q = test::makeObjectQuery("tests/data/scenes/bugtrap.yaml", "rod");
+  for (const char* arbitration : {"sum", "min_eps_max"}) {
+    const PfRun run = runPf(q, 30.0, [&](PotentialField& pf) { pf.setArbitration(arbitration); });
+    ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION) << arbitration;
+    expectValidPath(q, *run.path);
+  }
+}
+
+TEST(PotentialField, SolvesWithEveryPotential) {
+  const auto q = test::makeObjectQuery("tests/data/scenes/corridor.yaml", "block");
+  for (const char* potential : {"workspace_nf1", "distance"}) {
+    const PfRun run = runPf(q, 60.0, [&](PotentialField& pf) {
+      pf.setPotentialName(potential);
+      pf.setDirectConnection(false);
+    });
+    ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION) << potential;
+    expectValidPath(q, *run.path);
+    EXPECT_EQ(run.planner->potential()->name(), potential);
+  }
+}
+
+/// Cells reachable from the start through valid cells by checked motions: the set PF must exhaust.
+std::size_t reachableCells(const test::ObjectQuery& q, const StateGrid& grid) {
+  std::vector<char> seen(grid.cellCount(), 0);
+  std::deque<std::size_t> queue;
+  const std::size_t startCell = grid.cellOf(q.start->get());
+  seen[startCell] = 1;
+  queue.push_back(startCell);
+  ob::State* from = q.si->allocState();
+  ob::State* to = q.si->allocState();
+  std::size_t count = 0;
+  while (!queue.empty()) {
+    const std::size_t cell = queue.front();
+    queue.pop_front();
+    ++count;
+    if (cell == startCell) q.si->copyState(from, q.start->get());
+    else grid.cellCenter(cell, from);
+    for (unsigned d = 0; d < grid.directionCount(); ++d) {
+      const std::size_t n = grid.neighbour(cell, d);
+      if (n == StateGrid::kNoCell || seen[n]) continue;
+      grid.cellCenter(n, to);
+      if (!q.si->isValid(to) || !q.si->checkMotion(from, to)) continue;
+      seen[n] = 1;
+      queue.push_back(n);
+    }
+  }
+  q.si->freeState(from);
+  q.si->freeState(to);
+  return count;
+}
+
+TEST(PotentialField, ProvesAWalledOffGoalInfeasibleAfterExpandingEveryReachableCell) {
+  const auto q = test::makeObjectQuery("tests/data/scenes/walled_goal.yaml", "puck");
+  const auto coarse = [](PotentialField& pf) {
+    pf.setPositionCells(48);
+    pf.setThetaCells(16);
+  };
+  const PfRun run = runPf(q, 60.0, coarse);
+  EXPECT_EQ(run.status, kInfeasibleStatus);
+  EXPECT_TRUE(run.planner->provedInfeasible());
+  EXPECT_TRUE(run.planner->getSpecs().provingSolutionNonExistence);
+  // A breadth-first search with the same checks but none of PF's code reaches the same cells.
+  EXPECT_EQ(run.planner->expandedCells(), reachableCells(q, *run.planner->grid()));
+  ob::PlannerData data(q.si);
+  run.planner->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), run.planner->expandedCells());
+}
+
+TEST(PotentialField, ReportsTimeoutWhenTheTerminationConditionFires) {
+  const auto q = test::makeObjectQuery("tests/data/scenes/walled_goal.yaml", "puck");
+  const PfRun run = runPf(q, 1e-4);
+  EXPECT_EQ(run.status, ob::PlannerStatus::TIMEOUT);
+  EXPECT_FALSE(run.planner->provedInfeasible());
+}
+
+TEST(PotentialField, RepeatedRunsGiveIdenticalPaths) {
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_2");
+  const PfRun first = runPf(q);
+  ASSERT_EQ(first.status, ob::PlannerStatus::EXACT_SOLUTION);
+  for (int i = 0; i < 3; ++i) {
+    const PfRun again = runPf(q);
+    ASSERT_EQ(again.status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(again.path->getStateCount(), first.path->getStateCount());
+    for (std::size_t k = 0; k < first.path->getStateCount(); ++k)
+      EXPECT_EQ(q.si->distance(again.path->getState(k), first.path->getState(k)), 0.0) << k;
+    EXPECT_EQ(again.planner->expandedCells(), first.planner->expandedCells());
+  }
+}
+
+TEST(PotentialField, DirectConnectionSkipsTheSearchOnlyWhenTheStraightMotionIsFree) {
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_1");  // straight slide right
+  const PfRun direct = runPf(q);
+  ASSERT_EQ(direct.status, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(direct.planner->expandedCells(), 0u);
+  EXPECT_EQ(direct.path->getStateCount(), 2u);
+  const PfRun searched = runPf(q, 30.0, [](PotentialField& pf) { pf.setDirectConnection(false); });
+  ASSERT_EQ(searched.status, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GT(searched.planner->expandedCells(), 0u);
+  expectValidPath(q, *searched.path);
+}
+
+TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
+  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  auto geometry = std::make_shared<SceneGeometry>(scene);
+  auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});
+  ob::ScopedState<> start(si), goal(si);
+  setArmConfig(start.get(), scene.arms[0].rest);
+  setArmConfig(goal.get(), {0.9, 0.4, 0.0});
+  ASSERT_TRUE(si->isValid(goal.get()));
+  auto planner = std::make_shared<PotentialField>(si);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->setStartAndGoalStates(start.get(), goal.get());
+  planner->setProblemDefinition(pdef);
+  planner->setDirectConnection(false);
+  planner->setup();
+  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(planner->potential()->name(), "grid_nf1");
+  auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
+    EXPECT_TRUE(si->checkMotion(path->getState(i), path->getState(i + 1)));
+  // NF1 has no local minima: the search walks down it without detours.
+  const auto* nf1 = dynamic_cast<const GridNf1Potential*>(planner->potential().get());
+  ASSERT_NE(nf1, nullptr);
+  EXPECT_LE(planner->expandedCells(), 4 * path->getStateCount());
+}
+
+TEST(PotentialField, RejectsUnknownPotentialAndArbitrationNames) {
+  const auto q = test::makeObjectQuery("tests/data/scenes/corridor.yaml", "block");
+  PotentialField pf(q.si);
+  EXPECT_THROW(pf.setPotentialName("nf2"), ompl::Exception);
+  EXPECT_THROW(pf.setArbitration("max"), ompl::Exception);
+  EXPECT_FALSE(pf.params().setParam("position_cells", "many"));
+  EXPECT_TRUE(pf.params().setParam("theta_cells", "32"));
+  EXPECT_EQ(pf.getThetaCells(), 32u);
+}
+
+TEST(WorkspaceNf1Potential, ControlPointsLieInsideTheBodyAndFarApart) {
+  const Polygon rod{{{-2.5, -0.5}, {2.5, -0.5}, {2.5, 0.5}, {-2.5, 0.5}}};
+  auto points = WorkspaceNf1Potential::chooseControlPoints(rod);
+  ASSERT_EQ(points.size(), 2u);
+  for (const auto& p : points) EXPECT_TRUE(containsPoint(rod, p));
+  EXPECT_GT((points[0] - points[1]).norm(), 3.5);       // along the long axis
+  EXPECT_NEAR(points[0].y(), 0.0, 1e-9);
+  const Polygon notched{{{-0.8, -0.75}, {0.8, -0.75}, {0.8, 0.75}, {0.2, 0.75}, {0.2, 0.35}, {-0.2, 0.35},
+                         {-0.2, 0.75}, {-0.8, 0.75}}};
+  for (const auto& p : WorkspaceNf1Potential::chooseControlPoints(notched)) EXPECT_TRUE(containsPoint(notched, p));
+  // Clockwise input gives the same axis.
+  Polygon clockwise = rod;
+  std::reverse(clockwise.vertices.begin(), clockwise.vertices.end());
+  const auto again = WorkspaceNf1Potential::chooseControlPoints(clockwise);
+  EXPECT_NEAR(std::abs((again[0] - again[1]).normalized().x()), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace mamp::planners
