@@ -1,1 +1,17 @@
-
+# mamp_sequencing: manipulation sequencing, arm planning (transfers), schedules and the pipeline,
+# the plan model, its file format (mamp-plan/1) and the plan validator.
+add_library(mamp_sequencing
+  src/manipulation_path.cpp
+  src/manipulation_sequencer.cpp
+  src/pipeline.cpp
+  src/pipeline_config.cpp
+  src/plan.cpp
+  src/plan_io.cpp
+  src/plan_validator.cpp
+  src/schedule.cpp
+  src/transfer_planner.cpp
+)
+target_include_directories(mamp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mamp_sequencing
+  PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json)
+mamp_set_warnings(mamp_sequencing)

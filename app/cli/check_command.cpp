@@ -4,6 +4,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/planning_options.h"
 #include "cli/scene_options.h"
 #include "mamp/core/preliminary_checks.h"
 
@@ -19,11 +20,14 @@ class CheckCommand : public Command {
   }
   void configure(CLI::App& app) override {
     scene_.addTo(app);
+    planning_.addTo(app);
     app.add_flag("-q,--quiet", quiet_, "Print failures only");
   }
   int run() override {
     const Scene scene = scene_.load();
-    const SceneGeometry geometry(scene);
+    // The same clearance the planner keeps, so that a goal passing here is a goal it can reach.
+    const auto config = planning_.load(scene).planning;
+    const SceneGeometry geometry(scene, planners::resolvedClearance(config, scene.workspace));
     const CheckReport report = runPreliminaryChecks(geometry);
     for (const auto& r : report.results) {
       if (quiet_ && r.passed) continue;
@@ -43,6 +47,7 @@ class CheckCommand : public Command {
 
  private:
   SceneOptions scene_;
+  PlanningOptions planning_;
   bool quiet_ = false;
 };
 

@@ -6,13 +6,17 @@ std::unique_ptr<Command> makeCheckCommand();
 std::unique_ptr<Command> makeRenderCommand();
 std::unique_ptr<Command> makeQueryCommand();
 std::unique_ptr<Command> makePlannersCommand();
+std::unique_ptr<Command> makeValidateCommand();
+std::unique_ptr<Command> makePlanCommand();
 
 std::vector<std::unique_ptr<Command>> makeCommands() {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(makeCheckCommand());
   commands.push_back(makeRenderCommand());
+  commands.push_back(makePlanCommand());
   commands.push_back(makeQueryCommand());
   commands.push_back(makePlannersCommand());
+  commands.push_back(makeValidateCommand());
   return commands;
 }
 

@@ -12,19 +12,19 @@ void PlanningOptions::addTo(CLI::App& app) {
   app.add_flag("-v,--verbose", verbose, "Show OMPL's log messages");
 }
 
-planners::PlanningConfig PlanningOptions::load(const Scene& scene, const std::vector<std::string>& laterKeys) const {
-  planners::PlanningConfig config;
-  planners::readPlanningConfig(YamlReader(scene.planning.sourceFile), scene.planning.node, config, laterKeys);
+sequencing::PipelineConfig PlanningOptions::load(const Scene& scene) const {
+  sequencing::PipelineConfig config;
+  sequencing::readPipelineConfig(YamlReader(scene.planning.sourceFile), scene.planning.node, config);
   if (!configFile.empty()) {
     const YamlReader reader(configFile);
-    planners::readPlanningConfig(reader, reader.parseFile(), config, laterKeys);
+    sequencing::readPipelineConfig(reader, reader.parseFile(), config);
   }
-  if (seed) config.seed = *seed;
-  if (timeLimit) config.timeLimit = *timeLimit;
+  if (seed) config.planning.seed = *seed;
+  if (timeLimit) config.planning.timeLimit = *timeLimit;
   // Seeding only repeats runs if it happens before the first RNG, i.e. the first planner.
   ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
-  ompl::RNG::setSeed(config.seed);
-  planners::validatePlanningConfig(config);
+  ompl::RNG::setSeed(config.planning.seed);
+  planners::validatePlanningConfig(config.planning);
   return config;
 }
 

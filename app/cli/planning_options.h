@@ -7,7 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mamp/core/scene.h"
-#include "mamp/planners/planning_config.h"
+#include "mamp/sequencing/pipeline_config.h"
 
 namespace mamp::cli {
 
@@ -18,10 +18,10 @@ struct PlanningOptions {
   bool verbose = false;
 
   void addTo(CLI::App& app);
-  /// The scene's planning block, then the --config file over it, then the command-line values;
-  /// `laterKeys` are keys a later stage reads from the same mapping. Seeds OMPL's random numbers
-  /// and sets its log level before any planner is constructed, then validates the planners.
-  planners::PlanningConfig load(const Scene& scene, const std::vector<std::string>& laterKeys = {}) const;
+  /// The scene's planning block, then the --config file over it, then the command-line values.
+  /// Seeds OMPL's random numbers and sets its log level before any planner is constructed, then
+  /// validates the planners.
+  sequencing::PipelineConfig load(const Scene& scene) const;
 };
 
 }  // namespace mamp::cli

@@ -47,7 +47,7 @@ class QueryCommand : public Command {
 
   int run() override {
     const Scene scene = scene_.load();
-    planners::PlanningConfig config = planning_.load(scene);
+    const planners::PlanningConfig config = planning_.load(scene).planning;
     planners::PlannerSpec spec = config.objectPlanner;
     if (!planner_.empty()) spec = planners::PlannerSpec(planner_, planners::SourceLocation("--planner"));
     for (const auto& p : params_) {
@@ -69,7 +69,8 @@ class QueryCommand : public Command {
       const auto& o = scene.objects[i];
       world.push_back({i, others_ == "goal" && o.goal ? *o.goal : o.initial});
     }
-    auto geometry = std::make_shared<const SceneGeometry>(scene);
+    auto geometry =
+        std::make_shared<const SceneGeometry>(scene, planners::resolvedClearance(config, scene.workspace));
     auto si = makeObjectSpaceInformation(geometry, object, world, {config.collisionStep});
     ob::ScopedState<> start(si), goal(si);
     setPose(start.get(), obj.initial);
@@ -79,7 +80,7 @@ class QueryCommand : public Command {
     planners::QueryOutcome last;
     int solved = 0;
     for (int r = 0; r < runs_; ++r) {
-      last = planners::solvePathQuery(si, start.get(), goal.get(), spec, {config.timeLimit, config.simplify});
+      last = planners::solvePathQuery(si, start.get(), goal.get(), spec, {config.timeLimit, config.simplify, true});
       seconds.push_back(last.seconds);
       cells.push_back(static_cast<double>(last.expandedCells));
       vertices.push_back(static_cast<double>(last.graphVertices));

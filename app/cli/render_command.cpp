@@ -8,6 +8,8 @@
 #include "cli/exit_codes.h"
 #include "cli/scene_options.h"
 #include "mamp/core/input_error.h"
+#include "mamp/sequencing/plan_io.h"
+#include "render/plan_painter.h"
 #include "render/scene_painter.h"
 
 namespace mamp::cli {
@@ -22,25 +24,30 @@ class RenderCommand : public Command {
     scene_.addTo(app);
     app.add_option("-o,--output", output_, "Output file (.png or .svg)")->required();
     app.add_option("--width", width_, "Approximate picture width in pixels")->check(CLI::Range(100, 10000));
+    app.add_option("--plan", plan_, "Draw this plan (mamp-plan/1) as a sheet of snapshots");
+    app.add_option("--panels", panels_, "Snapshots on the sheet")->check(CLI::Range(1, 60));
+    app.add_option("--at", at_, "Draw the plan at this one time (seconds) instead of a sheet");
   }
   int run() override {
     const Scene scene = scene_.load();
-    // The canvas throws std::runtime_error, naming the path, when the output file cannot be
-    // created or written: that is a bad -o value (exit code 2), not an internal error.
-    const auto badOutput = [](const std::runtime_error& e) {
-      return InputError("--output", 0, 0, e.what());
-    };
-    std::optional<render::Canvas> canvas;
+    const std::optional<sequencing::Plan> plan =
+        plan_.empty() ? std::nullopt : std::optional<sequencing::Plan>(sequencing::readPlan(plan_, scene));
     try {
-      canvas.emplace(scene.workspace, render::defaultScale(scene, width_), output_);
-    } catch (const std::runtime_error& e) {
-      throw badOutput(e);
-    }
-    render::paintScene(*canvas, scene);
-    try {
-      canvas->finish();
-    } catch (const std::runtime_error& e) {
-      throw badOutput(e);
+      if (plan && at_ >= 0.0) {
+        render::paintPlanFrame(scene, *plan, at_, output_);
+      } else if (plan) {
+        render::SnapshotOptions options;
+        options.panels = panels_;
+        options.panelPixels = width_ / options.columns;
+        render::paintPlanSnapshots(scene, *plan, output_, options);
+      } else {
+        render::Canvas canvas(scene.workspace, render::defaultScale(scene, width_), output_);
+        render::paintScene(canvas, scene);
+        canvas.finish();
+      }
+    } catch (const render::OutputFileError& e) {
+      // An output file that cannot be written is a bad -o value (exit code 2), not a crash.
+      throw InputError("--output", 0, 0, e.what());
     }
     std::cout << "wrote " << output_ << "\n";
     return kSuccess;
@@ -50,6 +57,9 @@ class RenderCommand : public Command {
   SceneOptions scene_;
   std::string output_;
   double width_ = 1000;
+  std::string plan_;
+  int panels_ = 12;
+  double at_ = -1.0;
 };
 
 }  // namespace

@@ -22,7 +22,7 @@ Canvas::Canvas(const Aabb2& area, double pixelsPerUnit, const std::string& path)
                   : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
                                                static_cast<int>(height));
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path + ": cannot create the drawing surface: " +
+    throw OutputFileError(path + ": cannot create the drawing surface: " +
                              cairo_status_to_string(cairo_surface_status(surface_)));
   cr_ = cairo_create(surface_);
   cairo_set_source_rgb(cr_, 1, 1, 1);
@@ -45,11 +45,11 @@ void Canvas::finish() {
   if (!svg_) {
     const cairo_status_t status = cairo_surface_write_to_png(surface_, path_.c_str());
     if (status != CAIRO_STATUS_SUCCESS)
-      throw std::runtime_error(path_ + ": cannot write the PNG file: " + cairo_status_to_string(status));
+      throw OutputFileError(path_ + ": cannot write the PNG file: " + cairo_status_to_string(status));
   }
   cairo_surface_finish(surface_);
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path_ + ": cannot write the file: " +
+    throw OutputFileError(path_ + ": cannot write the file: " +
                              cairo_status_to_string(cairo_surface_status(surface_)));
 }
 

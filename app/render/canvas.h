@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <cairo.h>
@@ -9,6 +10,12 @@
 #include "mamp/core/aabb.h"
 
 namespace mamp::render {
+
+/// The output file cannot be created or written; the message names the path.
+class OutputFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class Canvas {
  public:
@@ -22,7 +29,7 @@ class Canvas {
   cairo_t* context() const { return cr_; }
   /// Line widths and font sizes are given in pixels; this converts them to workspace units.
   double pixels(double px) const { return px / scale_; }
-  /// Writes the file; throws std::runtime_error naming the path when cairo cannot.
+  /// Writes the file; throws OutputFileError naming the path when cairo cannot.
   void finish();
 
  private:

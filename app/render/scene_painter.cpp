@@ -108,6 +108,7 @@ void paintArm(Canvas& canvas, const Arm& arm, const ArmConfig& q, const Rgb& col
   cairo_t* cr = canvas.context();
   const ArmPose pose = forwardKinematics(arm, q);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);  // a miter would spike at a folded elbow
   cairo_move_to(cr, pose.base.x(), pose.base.y());
   cairo_line_to(cr, pose.elbow.x(), pose.elbow.y());
   cairo_line_to(cr, pose.wrist.x(), pose.wrist.y());

@@ -1,8 +1,12 @@
 #include "mamp/core/collision.h"
 
+#include <cmath>
+
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/capsule.h>
-#include <fcl/geometry/shape/convex.h>
+#include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
 
 #include "mamp/core/convex_decomposition.h"
 
@@ -10,31 +14,32 @@ namespace mamp {
 
 namespace {
 
-// Every body is extruded into the same slab, so two prisms meet in 3-D exactly when their
-// footprints meet in the plane.
+// The boundary of every body is extruded into walls spanning the same slab, so two bodies' walls
+// meet in 3-D exactly when their outlines cross in the plane.
 constexpr double kHalfThickness = 1.0;
 
-struct ConvexPiece {
-  std::shared_ptr<fcl::Convexd> prism;
-  Vec2 center;  // body frame
-  double radius = 0.0;
-};
+using WallModel = fcl::BVHModel<fcl::OBBRSSd>;
 
-std::shared_ptr<fcl::Convexd> makePrism(const Polygon& convexCcw) {
-  const int k = static_cast<int>(convexCcw.size());
-  auto vertices = std::make_shared<std::vector<fcl::Vector3d>>();
-  for (const auto& p : convexCcw.vertices) vertices->emplace_back(p.x(), p.y(), -kHalfThickness);
-  for (const auto& p : convexCcw.vertices) vertices->emplace_back(p.x(), p.y(), kHalfThickness);
-  auto faces = std::make_shared<std::vector<int>>();
-  faces->push_back(k);  // bottom cap, clockwise seen from above so its normal points down
-  for (int i = k - 1; i >= 0; --i) faces->push_back(i);
-  faces->push_back(k);  // top cap
-  for (int i = 0; i < k; ++i) faces->push_back(k + i);
-  for (int i = 0; i < k; ++i) {  // side quads, outward for a counter-clockwise footprint
-    const int j = (i + 1) % k;
-    faces->insert(faces->end(), {4, i, j, k + j, k + i});
+std::shared_ptr<WallModel> makeWalls(const Polygon& polygon) {
+  std::vector<fcl::Vector3d> points;
+  std::vector<fcl::Triangle> triangles;
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& p = polygon.vertices[i];
+    const Vec2& q = polygon.vertices[(i + 1) % n];
+    const std::size_t base = points.size();
+    points.emplace_back(p.x(), p.y(), -kHalfThickness);
+    points.emplace_back(q.x(), q.y(), -kHalfThickness);
+    points.emplace_back(q.x(), q.y(), kHalfThickness);
+    points.emplace_back(p.x(), p.y(), kHalfThickness);
+    triangles.emplace_back(base, base + 1, base + 2);
+    triangles.emplace_back(base, base + 2, base + 3);
   }
-  return std::make_shared<fcl::Convexd>(vertices, k + 2, faces);
+  auto model = std::make_shared<WallModel>();
+  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  model->addSubModel(points, triangles);
+  model->endModel();
+  return model;
 }
 
 fcl::Transform3d toFcl(const Pose2& pose) {
@@ -44,11 +49,34 @@ fcl::Transform3d toFcl(const Pose2& pose) {
   return tf;
 }
 
-const fcl::CollisionRequestd& collisionRequest() {
+const fcl::CollisionRequestd& wallRequest() {
   static const fcl::CollisionRequestd request = [] {
     fcl::CollisionRequestd r;
     r.num_max_contacts = 1;
     r.enable_contact = false;
+    return r;
+  }();
+  return request;
+}
+
+fcl::Transform3d capsuleTransform(const Capsule& c) {
+  const Vec2 axis = c.b - c.a;
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  // fcl::Capsule lies along its local z axis: turn z onto x, then x onto the segment.
+  tf.linear() = (Eigen::AngleAxisd(std::atan2(axis.y(), axis.x()), fcl::Vector3d::UnitZ()) *
+                 Eigen::AngleAxisd(kPi / 2.0, fcl::Vector3d::UnitY()))
+                    .toRotationMatrix();
+  const Vec2 mid = 0.5 * (c.a + c.b);
+  tf.translation() = fcl::Vector3d(mid.x(), mid.y(), 0.0);
+  return tf;
+}
+
+const fcl::DistanceRequestd& capsuleDistanceRequest() {
+  static const fcl::DistanceRequestd request = [] {
+    fcl::DistanceRequestd r;
+    r.enable_nearest_points = false;
+    r.enable_signed_distance = false;
+    // GST_INDEP has a closed form for capsule pairs (segment-segment distance minus the radii).
     r.gjk_solver_type = fcl::GST_INDEP;
     return r;
   }();
@@ -60,7 +88,7 @@ const fcl::CollisionRequestd& collisionRequest() {
 struct CollisionShape::Impl {
   Polygon polygon;
   std::vector<Polygon> pieces;
-  std::vector<ConvexPiece> convex;
+  std::shared_ptr<WallModel> walls;
   double boundingRadius = 0.0;
 };
 
@@ -68,10 +96,7 @@ CollisionShape::CollisionShape(const Polygon& bodyFramePolygon) {
   auto impl = std::make_shared<Impl>();
   impl->polygon = counterClockwise(bodyFramePolygon);
   impl->pieces = convexDecomposition(impl->polygon);
-  for (const auto& piece : impl->pieces) {
-    const Vec2 center = centroid(piece);
-    impl->convex.push_back({makePrism(piece), center, mamp::boundingRadius(piece, center)});
-  }
+  impl->walls = makeWalls(impl->polygon);
   impl->boundingRadius = mamp::boundingRadius(impl->polygon, Vec2::Zero());
   impl_ = std::move(impl);
 }
@@ -88,41 +113,27 @@ Aabb2 CollisionShape::bounds(const Pose2& pose) const {
 
 bool shapesCollide(const CollisionShape& a, const Pose2& poseA, const CollisionShape& b,
                    const Pose2& poseB) {
-  const auto& pa = a.impl().convex;
-  const auto& pb = b.impl().convex;
-  const fcl::Transform3d tfA = toFcl(poseA);
-  const fcl::Transform3d tfB = toFcl(poseB);
-  for (const auto& pieceA : pa) {
-    const Vec2 centerA = transformPoint(poseA, pieceA.center);
-    for (const auto& pieceB : pb) {
-      const Vec2 centerB = transformPoint(poseB, pieceB.center);
-      const double reach = pieceA.radius + pieceB.radius;
-      if ((centerA - centerB).squaredNorm() > reach * reach) continue;
-      fcl::CollisionResultd result;
-      if (fcl::collide(pieceA.prism.get(), tfA, pieceB.prism.get(), tfB, collisionRequest(), result) > 0)
-        return true;
-    }
-  }
-  return false;
+  const double reach = a.boundingRadius() + b.boundingRadius();
+  if ((poseA.position() - poseB.position()).squaredNorm() > reach * reach) return false;
+  // Crossing outlines: FCL's exact triangle-triangle tests on the walls, culled by its BVH.
+  fcl::CollisionResultd result;
+  if (fcl::collide(a.impl().walls.get(), toFcl(poseA), b.impl().walls.get(), toFcl(poseB),
+                   wallRequest(), result) > 0)
+    return true;
+  // Outlines that do not cross are either apart or nested: one vertex of each settles it.
+  const Vec2 aVertex = transformPoint(poseA, a.polygon().vertices.front());
+  const Vec2 bVertex = transformPoint(poseB, b.polygon().vertices.front());
+  return containsPoint(b.polygon(), inverseTransformPoint(poseB, aVertex)) ||
+         containsPoint(a.polygon(), inverseTransformPoint(poseA, bVertex));
 }
 
 bool capsulesCollide(const Capsule& a, const Capsule& b) {
   if (!a.bounds().overlaps(b.bounds())) return false;
-  auto place = [](const Capsule& c) {
-    const Vec2 axis = c.b - c.a;
-    fcl::Transform3d tf = fcl::Transform3d::Identity();
-    // fcl::Capsule lies along its local z axis: turn z onto x, then x onto the segment.
-    tf.linear() = (Eigen::AngleAxisd(std::atan2(axis.y(), axis.x()), fcl::Vector3d::UnitZ()) *
-                   Eigen::AngleAxisd(kPi / 2.0, fcl::Vector3d::UnitY()))
-                      .toRotationMatrix();
-    const Vec2 mid = 0.5 * (c.a + c.b);
-    tf.translation() = fcl::Vector3d(mid.x(), mid.y(), 0.0);
-    return tf;
-  };
   const fcl::Capsuled shapeA(a.radius, (a.b - a.a).norm());
   const fcl::Capsuled shapeB(b.radius, (b.b - b.a).norm());
-  fcl::CollisionResultd result;
-  return fcl::collide(&shapeA, place(a), &shapeB, place(b), collisionRequest(), result) > 0;
+  fcl::DistanceResultd result;
+  return fcl::distance(&shapeA, capsuleTransform(a), &shapeB, capsuleTransform(b),
+                       capsuleDistanceRequest(), result) <= 0.0;
 }
 
 }  // namespace mamp

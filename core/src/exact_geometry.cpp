@@ -3,6 +3,8 @@
 // Boost 1.74's integer rescaling of coordinates is being retired upstream and trips a GCC 12
 // false -Wmaybe-uninitialized; the plain floating-point strategies are exact enough here.
 #define BOOST_GEOMETRY_NO_ROBUSTNESS
+// Boost 1.74's geometry headers include headers it has itself deprecated (a #pragma message).
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
@@ -75,6 +77,24 @@ bool polygonWithinBox(const Polygon& polygon, const Aabb2& box) {
 
 bool pointInPolygon(const Vec2& point, const Polygon& polygon) {
   return bg::covered_by(BgPoint(point.x(), point.y()), toBoost(polygon));
+}
+
+Polygon offsetPolygon(const Polygon& polygon, double distance) {
+  if (distance <= 0.0) return polygon;
+  bg::model::multi_polygon<BgPolygon> grown;
+  // A mitre limit of 4 keeps sharp corners from growing long spikes (the bevel it then uses
+  // still contains the rounded offset, so the result stays a superset).
+  bg::buffer(toBoost(polygon), grown, bg::strategy::buffer::distance_symmetric<double>(distance),
+             bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(4.0),
+             bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
+  if (grown.empty()) return polygon;
+  const auto largest = std::max_element(grown.begin(), grown.end(), [](const BgPolygon& a, const BgPolygon& b) {
+    return bg::area(a) < bg::area(b);
+  });
+  Polygon out;
+  const auto& ring = largest->outer();
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) out.vertices.emplace_back(ring[i].x(), ring[i].y());
+  return counterClockwise(out);
 }
 
 double segmentDistance(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {

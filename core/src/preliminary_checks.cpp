@@ -77,20 +77,59 @@ class Checker {
     return out;
   }
 
-  /// Empty when the object is graspable at `pose` with the other arms at rest.
+  /// Empty when the object is graspable at `pose` with the other arms at rest; otherwise says
+  /// whether reach or arm-arm collision is the obstacle.
   std::string graspFailure(int object, const Pose2& pose) const {
     const MovableObject& obj = scene_.objects[object];
     if (isGraspable(geometry_, object, pose, geometry_.restConfigs())) return "";
-    // Say whether reach or arm-arm collision is the obstacle.
-    int reachable = 0;
-    for (const auto& arm : scene_.arms)
-      for (const auto& g : obj.grasps)
-        if (canReach(arm, transformPoint(pose, g))) ++reachable;
-    if (obj.armsRequired == 1) {
-      return reachable == 0 ? "no arm reaches any of its grasp points"
-                            : "every arm that reaches a grasp point collides with another arm";
+    const int arms = static_cast<int>(scene_.arms.size());
+    const int points = static_cast<int>(obj.grasps.size());
+    std::vector<std::vector<bool>> reaches(arms, std::vector<bool>(points, false));
+    std::vector<std::string> reaching;  // names of the arms that reach some grasp point
+    for (int a = 0; a < arms; ++a) {
+      for (int g = 0; g < points; ++g)
+        reaches[a][g] = canReach(scene_.arms[a], transformPoint(pose, obj.grasps[g]));
+      if (std::find(reaches[a].begin(), reaches[a].end(), true) != reaches[a].end())
+        reaching.push_back(scene_.arms[a].name);
     }
-    return "no two distinct arms reach two distinct grasp points without colliding";
+    const std::string who = joined(reaching);
+    if (obj.armsRequired == 1) {
+      if (reaching.empty()) return "no arm reaches any of its grasp points";
+      // Name the collisions: each reaching arm, holding, against the arms at rest.
+      std::vector<std::string> hits;
+      const auto rest = geometry_.restConfigs();
+      for (const Grasp& grasp : candidateGrasps(scene_, object)) {
+        const ArmHold& hold = grasp.holds.front();
+        const auto q = holdConfiguration(scene_, object, pose, hold);
+        if (!q) continue;
+        const int hit = geometry_.firstArmHit(hold.arm, *q, rest);
+        if (hit < 0) continue;
+        const std::string text = scene_.arms[hold.arm].name + " with " + scene_.arms[hit].name;
+        if (std::find(hits.begin(), hits.end(), text) == hits.end()) hits.push_back(text);
+      }
+      return "every arm that reaches a grasp point collides with another arm (" + joined(hits) +
+             ")";
+    }
+    bool pair = false;  // two distinct arms reaching two distinct grasp points
+    for (int a1 = 0; a1 < arms && !pair; ++a1)
+      for (int a2 = 0; a2 < arms && !pair; ++a2)
+        for (int g1 = 0; g1 < points && !pair; ++g1)
+          for (int g2 = 0; g2 < points && !pair; ++g2)
+            pair = a1 != a2 && g1 != g2 && reaches[a1][g1] && reaches[a2][g2];
+    const std::string noPair = "no two distinct arms reach two distinct grasp points";
+    if (pair) return noPair + " without colliding";
+    if (reaching.empty()) return noPair + ": no arm reaches any";
+    if (reaching.size() == 1) return noPair + ": only " + who + " reaches any";
+    return noPair + ": " + who + " reach only the same one";
+  }
+
+  static std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (i > 0) out += i + 1 == names.size() ? " and " : ", ";
+      out += names[i];
+    }
+    return out;
   }
 
   static std::string formatPose(const Pose2& p) {

@@ -1,11 +1,20 @@
 #include "mamp/core/scene_geometry.h"
 
 #include "mamp/core/arm_kinematics.h"
+#include "mamp/core/exact_geometry.h"
 
 namespace mamp {
 
-SceneGeometry::SceneGeometry(Scene scene) : scene_(std::move(scene)) {
-  for (const auto& object : scene_.objects) objectShapes_.emplace_back(object.polygon);
+double defaultClearance(const Aabb2& workspace) {
+  return 0.005 * std::min(workspace.width(), workspace.height());
+}
+
+SceneGeometry::SceneGeometry(Scene scene, double clearance)
+    : scene_(std::move(scene)), clearance_(clearance < 0.0 ? defaultClearance(scene_.workspace) : clearance) {
+  for (const auto& object : scene_.objects) {
+    objectShapes_.emplace_back(object.polygon);
+    clearanceShapes_.emplace_back(exact::offsetPolygon(object.polygon, clearance_));
+  }
   for (const auto& obstacle : scene_.obstacles) {
     obstacleShapes_.emplace_back(obstacle.polygon);
     obstacleBounds_.push_back(boundingBox(obstacle.polygon));
@@ -14,13 +23,13 @@ SceneGeometry::SceneGeometry(Scene scene) : scene_(std::move(scene)) {
 
 bool SceneGeometry::insideWorkspace(int object, const Pose2& pose) const {
   // A convex box contains a polygon exactly when it contains all its vertices.
-  for (const auto& v : objectShapes_[object].polygon().vertices)
+  for (const auto& v : clearanceShapes_[object].polygon().vertices)
     if (!scene_.workspace.contains(transformPoint(pose, v))) return false;
   return true;
 }
 
 int SceneGeometry::firstObstacleHit(int object, const Pose2& pose) const {
-  const CollisionShape& shape = objectShapes_[object];
+  const CollisionShape& shape = clearanceShapes_[object];
   const Aabb2 bounds = shape.bounds(pose);
   for (std::size_t i = 0; i < obstacleShapes_.size(); ++i) {
     if (!bounds.overlaps(obstacleBounds_[i])) continue;
@@ -30,7 +39,7 @@ int SceneGeometry::firstObstacleHit(int object, const Pose2& pose) const {
 }
 
 bool SceneGeometry::objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB) const {
-  const CollisionShape& shapeA = objectShapes_[a];
+  const CollisionShape& shapeA = clearanceShapes_[a];
   const CollisionShape& shapeB = objectShapes_[b];
   const double reach = shapeA.boundingRadius() + shapeB.boundingRadius();
   if ((poseA.position() - poseB.position()).squaredNorm() > reach * reach) return false;
@@ -57,13 +66,15 @@ bool SceneGeometry::armsCollide(int a, const ArmConfig& qa, int b, const ArmConf
   const Arm& armB = scene_.arms[b];
   // Bases farther apart than both reaches plus the link widths can never meet.
   const double reach = armA.link1 + armA.link2 + armB.link1 + armB.link2 +
-                       0.5 * (armA.linkWidth + armB.linkWidth);
+                       0.5 * (armA.linkWidth + armB.linkWidth) + clearance_;
   if ((armA.base - armB.base).squaredNorm() > reach * reach) return false;
-  const auto linksA = linkCapsules(armA, qa);
+  auto linksA = linkCapsules(armA, qa);
   const auto linksB = linkCapsules(armB, qb);
-  for (const auto& la : linksA)
+  for (auto& la : linksA) {
+    la.radius += clearance_;  // links of the two arms stay `clearance` apart
     for (const auto& lb : linksB)
       if (capsulesCollide(la, lb)) return true;
+  }
   return false;
 }
 

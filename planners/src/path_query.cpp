@@ -47,9 +47,11 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
     outcome.expandedCells = pf->expandedCells();
     outcome.provedInfeasible = pf->provedInfeasible();
   }
-  ob::PlannerData data(si);
-  planner->getPlannerData(data);
-  outcome.graphVertices = data.numVertices();
+  if (options.countGraph) {
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    outcome.graphVertices = data.numVertices();
+  }
 
   if (outcome.solved) {
     outcome.rawPath = std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());

@@ -1,5 +1,6 @@
 #include "mamp/planners/planning_config.h"
 
+#include "mamp/core/planning_spaces.h"
 #include "mamp/planners/planner_registry.h"
 
 namespace mamp::planners {
@@ -13,9 +14,17 @@ SourceLocation locationOf(const YamlReader& reader, const YAML::Node& node) {
 }  // namespace
 
 const std::vector<std::string>& planningConfigKeys() {
-  static const std::vector<std::string> keys = {"object_planner", "arm_planner", "time_limit",
-                                                "seed",           "collision_step", "simplify"};
+  static const std::vector<std::string> keys = {"object_planner", "arm_planner", "time_limit", "seed",
+                                                "collision_step", "clearance",   "simplify"};
   return keys;
+}
+
+double resolvedCollisionStep(const PlanningConfig& config, const Aabb2& workspace) {
+  return mamp::resolvedCollisionStep({config.collisionStep}, workspace);
+}
+
+double resolvedClearance(const PlanningConfig& config, const Aabb2& workspace) {
+  return config.clearance >= 0.0 ? config.clearance : 0.5 * resolvedCollisionStep(config, workspace);
 }
 
 PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node, const std::string& what) {
@@ -57,6 +66,10 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
     config.seed = static_cast<unsigned>(seed);
   }
   if (const auto n = node["collision_step"]) config.collisionStep = reader.positiveNumber(n, "collision_step");
+  if (const auto n = node["clearance"]) {
+    config.clearance = reader.number(n, "clearance");
+    if (config.clearance < 0.0) reader.fail(n, "clearance must be zero or positive");
+  }
   if (const auto n = node["simplify"]) config.simplify = reader.boolean(n, "simplify");
 }
 

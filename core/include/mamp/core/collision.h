@@ -1,8 +1,13 @@
-// The collision engine adapter: the one place that talks to FCL. Bodies are extruded convex pieces
-// (fcl::Convexd prisms, checked with FCL's own GJK, GST_INDEP), arm links are fcl::Capsuled.
-// FCL 0.7's default libccd solver reports false contacts up to ~0.05 apart for Convex pairs, so
-// it is never used here; tests/core/collision_property_test.cpp checks this file against the
-// exact Boost.Geometry predicates.
+// The collision engine adapter: the one place that talks to FCL. A body's outline is extruded
+// into walls (an fcl::BVHModel<OBBRSS> of triangles) and two bodies collide when FCL finds their
+// walls crossing, or when one outline lies inside the other (a point-in-polygon test on one vertex
+// of each settles that case, which walls cannot see). Arm links are fcl::Capsuled, tested with
+// FCL's closed-form capsule distance (GST_INDEP).
+// FCL 0.7's GJK is not used for polygons: with its default libccd solver it reports contacts up to
+// ~0.05 apart for Convex pairs, and its own GJK (GST_INDEP) misses penetrations (0.02 deep seen)
+// when it stops on a support point it had dropped from its simplex.
+// tests/core/collision_property_test.cpp checks this file against the exact Boost.Geometry
+// predicates.
 #pragma once
 
 #include <memory>
@@ -13,8 +18,8 @@
 
 namespace mamp {
 
-/// A rigid planar body ready for collision queries: its polygon (body frame), split into convex
-/// pieces, each with a bounding disk used to skip far pairs before calling FCL.
+/// A rigid planar body ready for collision queries: its polygon (body frame), its walls for FCL,
+/// and its convex pieces (for rasterisation).
 class CollisionShape {
  public:
   explicit CollisionShape(const Polygon& bodyFramePolygon);

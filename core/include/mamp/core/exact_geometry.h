@@ -27,6 +27,11 @@ bool polygonWithinBox(const Polygon& polygon, const Aabb2& box);
 /// True when the point lies in the closed polygon.
 bool pointInPolygon(const Vec2& point, const Polygon& polygon);
 
+/// The polygon grown outwards by `distance` with mitred corners (Boost.Geometry buffer), so that
+/// it contains every point within `distance` of the original. A polygon whose growth leaves
+/// holes or several parts is answered by its outer boundary.
+Polygon offsetPolygon(const Polygon& polygon, double distance);
+
 /// Distance between the segments [a0, a1] and [b0, b1].
 double segmentDistance(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1);
 

@@ -1,6 +1,12 @@
 // A scene with its collision shapes built once, and the placement tests every later stage asks:
 // is an object inside the workspace, clear of the obstacles, clear of another object; do two
 // arms collide. Objects never collide with arms (the arms move in a plane above them).
+//
+// Every test keeps a clearance: a moving object must stay `clearance` away from obstacles, other
+// objects and the workspace's walls, and two arms' links that far apart. Motions are checked at
+// states no point of the body travels more than the collision step apart; with a clearance of half
+// that step, a body clear at two consecutive checked states is clear all the way between them, so
+// checked paths are collision-free in continuous time, not only at their samples.
 #pragma once
 
 #include <memory>
@@ -19,10 +25,15 @@ struct ObjectPlacement {
 
 class SceneGeometry {
  public:
-  explicit SceneGeometry(Scene scene);
+  /// `clearance` < 0: half the default collision step (see defaultClearance).
+  explicit SceneGeometry(Scene scene, double clearance = -1.0);
 
   const Scene& scene() const { return scene_; }
+  double clearance() const { return clearance_; }
+  /// The object's own outline (what the plan shows and the validator checks).
   const CollisionShape& objectShape(int object) const { return objectShapes_[object]; }
+  /// The outline grown by the clearance, which the placement tests use.
+  const CollisionShape& clearanceShape(int object) const { return clearanceShapes_[object]; }
   const CollisionShape& obstacleShape(int obstacle) const { return obstacleShapes_[obstacle]; }
 
   bool insideWorkspace(int object, const Pose2& pose) const;
@@ -46,11 +57,16 @@ class SceneGeometry {
 
  private:
   Scene scene_;
+  double clearance_;
   std::vector<CollisionShape> objectShapes_;
+  std::vector<CollisionShape> clearanceShapes_;
   std::vector<CollisionShape> obstacleShapes_;
   std::vector<Aabb2> obstacleBounds_;
 };
 
 using SceneGeometryPtr = std::shared_ptr<const SceneGeometry>;
+
+/// Half of 1 % of the workspace's shorter side: half the default collision step.
+double defaultClearance(const Aabb2& workspace);
 
 }  // namespace mamp

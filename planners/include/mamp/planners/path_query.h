@@ -18,6 +18,7 @@ namespace mamp::planners {
 struct QueryOptions {
   double timeLimit = 10.0;
   bool simplify = true;
+  bool countGraph = false;  // fill graphVertices (builds the planner's PlannerData: not free)
 };
 
 struct QueryOutcome {

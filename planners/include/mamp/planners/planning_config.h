@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "mamp/core/aabb.h"
 #include "mamp/core/yaml_reader.h"
 #include "mamp/planners/planner_spec.h"
 
@@ -20,8 +21,13 @@ struct PlanningConfig {
   double timeLimit = 10.0;     // seconds per path query
   unsigned seed = 1;           // OMPL's random seed
   double collisionStep = 0.0;  // 0: 1 % of the workspace's shorter side
+  double clearance = -1.0;     // < 0: half the collision step
   bool simplify = true;        // shortcut paths after planning
 };
+
+/// The collision step and clearance in effect for a workspace.
+double resolvedCollisionStep(const PlanningConfig& config, const Aabb2& workspace);
+double resolvedClearance(const PlanningConfig& config, const Aabb2& workspace);
 
 /// The keys this layer reads from a planning mapping.
 const std::vector<std::string>& planningConfigKeys();

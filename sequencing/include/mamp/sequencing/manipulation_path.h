@@ -1,0 +1,61 @@
+// The manipulation path (paper, section 3): the arm planning stage's output, a series of arm
+// motions and the grasp events between them. Transit motions move one arm through free space;
+// carry motions move the arms that hold an object along the object's path. Times inside a motion
+// start at 0; a Schedule places motions on the plan's clock.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "mamp/core/grasping.h"
+#include "mamp/sequencing/plan.h"
+
+namespace mamp::sequencing {
+
+struct Motion {
+  enum class Kind { Transit, Carry };
+
+  Kind kind = Kind::Transit;
+  std::vector<int> arms;                        // transit: the one moving arm; carry: the holders
+  int object = -1;                              // carry: the object carried
+  Grasp grasp;                                  // carry: who holds which grasp point
+  std::vector<std::vector<ArmConfig>> configs;  // [waypoint][k]: configuration of arms[k]
+  std::vector<Pose2> objectPoses;               // carry: the object's pose per waypoint
+  std::vector<double> times;                    // per waypoint, seconds from the motion's start
+
+  double duration() const { return times.empty() ? 0.0 : times.back(); }
+  bool movesArm(int arm) const;
+  /// Configuration of arms[k] at the motion's end.
+  const ArmConfig& finalConfig(std::size_t k) const { return configs.back()[k]; }
+};
+
+/// A grasp event between motions (times are assigned by the schedule).
+struct GraspEvent {
+  EventType type = EventType::Grasp;
+  int object = -1;
+  std::vector<int> fromArms;
+  std::vector<int> toArms;
+  std::vector<std::pair<int, HeldGrasp>> holdsTaken;  // arm -> grasp point taken at this event
+};
+
+/// One item of the manipulation path: a motion, or an event (which takes no time).
+struct PathItem {
+  std::optional<Motion> motion;
+  std::optional<GraspEvent> event;
+};
+
+/// The manipulation of one object: its items in order, arms at rest before and after.
+struct ObjectTransfer {
+  int object = -1;
+  std::vector<PathItem> items;
+  std::vector<Grasp> grasps;  // the grasps used, in order
+  int handoffs = 0, swaps = 0, regrasps = 0;
+};
+
+/// Joint-space durations: every joint moves at most `maxJointSpeed`.
+double jointTravelTime(const ArmConfig& from, const ArmConfig& to, double maxJointSpeed);
+
+/// Assigns waypoint times to a motion whose configs are set, at `maxJointSpeed`.
+void timeMotion(Motion& motion, double maxJointSpeed);
+
+}  // namespace mamp::sequencing

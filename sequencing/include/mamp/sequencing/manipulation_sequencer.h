@@ -1,0 +1,97 @@
+// Manipulation sequencing (paper, section 4). Sequences are checked backward: the last object is
+// planned with all the others at their goals, the one before it with those before it at goals and
+// those after it at their initial poses, and so on. The search runs depth-first from the end of
+// the sequence, objects tried in scene order, so it is deterministic; every query is memoised by
+// (object, set of objects at their goals), so a failure disqualifies every sequence that shares it
+// and no query is planned twice: at most n 2^(n-1) queries, not n!.
+//
+// A sequence that passes is handed to the arm stage, which is memoised the same way: when it
+// fails for (object, set at goals), every sequence sharing that step is disqualified too.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mamp::sequencing {
+
+/// Bit i set: object i is at its goal.
+using ObjectSet = std::uint64_t;
+
+enum class Stage { Sequencing, ArmPlanning };
+const char* toString(Stage stage);
+
+struct StepVerdict {
+  bool feasible = false;
+  std::string reason;  // why not, when infeasible
+};
+
+/// A group of sequences disqualified by one failed step: every sequence that ends with `suffix`
+/// and puts `object` right after exactly `atGoal`.
+struct Rejection {
+  std::vector<int> suffix;  // the objects after `object`, in order (empty when it is last)
+  int object = -1;
+  ObjectSet atGoal = 0;
+  Stage stage = Stage::Sequencing;
+  std::string reason;
+  std::uint64_t sequences = 0;  // how many sequences this disqualified
+};
+
+struct SequencingStats {
+  std::uint64_t sequencesConsidered = 0;  // sequences decided: disqualified or handed on
+  std::uint64_t objectQueries = 0;        // object-only queries planned
+  std::uint64_t memoHits = 0;             // step verdicts answered from the memo
+  std::uint64_t armStageAttempts = 0;     // arm-stage steps planned
+};
+
+class ManipulationSequencer {
+ public:
+  /// Plans `object` alone with the objects of `atGoal` at their goals, the rest at initial poses.
+  using ObjectStep = std::function<StepVerdict(int object, ObjectSet atGoal)>;
+  /// Plans the arms' transfer of `object` in the same world, all arms starting at rest.
+  using ArmStep = std::function<StepVerdict(int object, ObjectSet atGoal)>;
+
+  ManipulationSequencer(int objectCount, ObjectStep objectStep, ArmStep armStep);
+
+  /// The first sequence (in search order) that passes both stages, or nothing when none does.
+  std::optional<std::vector<int>> run();
+
+  /// The verdict on one given sequence, planning any step not yet in the memo: the first failing
+  /// step (checked backward for objects, then forward for arms), or nothing when it is valid.
+  std::optional<Rejection> classify(const std::vector<int>& sequence);
+
+  const SequencingStats& stats() const { return stats_; }
+  const std::vector<Rejection>& rejections() const { return rejections_; }
+
+ private:
+  struct StepRecord {
+    std::optional<StepVerdict> object;
+    std::optional<StepVerdict> arm;
+  };
+  struct SearchResult {
+    bool found = false;
+    // An arm-stage failure at this step, to unwind to the node that chose it.
+    std::optional<std::pair<int, ObjectSet>> unwindTo;
+  };
+
+  StepRecord& record(int object, ObjectSet atGoal);
+  const StepVerdict& objectVerdict(int object, ObjectSet atGoal);
+  const StepVerdict& armVerdict(int object, ObjectSet atGoal);
+  SearchResult search(ObjectSet remaining, std::vector<int>& suffix);
+  /// Runs the arm stage forward over a complete sequence; the index of the failing step, if any.
+  std::optional<std::size_t> armStageFails(const std::vector<int>& sequence);
+
+  int objectCount_;
+  ObjectStep objectStep_;
+  ArmStep armStep_;
+  std::map<std::pair<int, ObjectSet>, StepRecord> memo_;
+  std::map<ObjectSet, bool> deadSets_;  // remaining sets proven to admit no valid order
+  std::vector<Rejection> rejections_;
+  std::optional<std::vector<int>> found_;
+  SequencingStats stats_;
+};
+
+}  // namespace mamp::sequencing

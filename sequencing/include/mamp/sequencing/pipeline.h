@@ -1,0 +1,73 @@
+// The manipulation planner as three stages with plain data between them (paper, section 3):
+//   preliminary checks -> manipulation sequencing + arm planning (memoised together) -> schedule
+//   (sequential, or parallelised) -> plan frames.
+// Each stage takes its path planner from the configuration.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mamp/core/preliminary_checks.h"
+#include "mamp/sequencing/manipulation_sequencer.h"
+#include "mamp/sequencing/pipeline_config.h"
+#include "mamp/sequencing/plan.h"
+#include "mamp/sequencing/schedule.h"
+#include "mamp/sequencing/transfer_planner.h"
+
+namespace mamp::sequencing {
+
+struct StageTimes {
+  double preliminaryChecks = 0.0;
+  double sequencing = 0.0;    // object-only queries
+  double armPlanning = 0.0;   // graspable object paths, grasp choice, transit paths
+  double parallelization = 0.0;
+  double frames = 0.0;
+  double total = 0.0;
+};
+
+struct PipelineResult {
+  enum class Outcome { Planned, NoPlan, CheckFailed };
+
+  Outcome outcome = Outcome::NoPlan;
+  CheckReport checks;
+  std::vector<int> sequence;
+  std::vector<ObjectTransfer> transfers;  // in sequence order
+  std::optional<Plan> plan;
+  SequencingStats sequencing;
+  std::vector<Rejection> rejections;
+  StageTimes times;
+  double sequentialMakespan = 0.0;
+  double makespan = 0.0;
+};
+
+class ManipulationPipeline {
+ public:
+  ManipulationPipeline(SceneGeometryPtr geometry, PipelineConfig config);
+
+  PipelineResult run();
+
+  /// The sequencer, for inspecting or classifying sequences after (or instead of) run().
+  ManipulationSequencer& sequencer() { return sequencer_; }
+  /// The world of the step "object moves with `atGoal` at their goals, the rest at initial".
+  std::vector<ObjectPlacement> worldFor(int object, ObjectSet atGoal) const;
+  /// The arm stage's result for a step, if it was planned.
+  const TransferOutcome* transferFor(int object, ObjectSet atGoal) const;
+
+  /// "OBJ_2 with {OBJ_1, OBJ_3} at their goals".
+  std::string describeStep(int object, ObjectSet atGoal) const;
+
+ private:
+  StepVerdict objectStep(int object, ObjectSet atGoal);
+  StepVerdict armStep(int object, ObjectSet atGoal);
+
+  SceneGeometryPtr geometry_;
+  PipelineConfig config_;
+  TransferPlanner transferPlanner_;
+  std::map<std::pair<int, ObjectSet>, TransferOutcome> transfers_;
+  StageTimes times_;
+  ManipulationSequencer sequencer_;
+};
+
+}  // namespace mamp::sequencing

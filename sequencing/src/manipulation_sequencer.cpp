@@ -1,0 +1,140 @@
+#include "mamp/sequencing/manipulation_sequencer.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace mamp::sequencing {
+
+namespace {
+
+std::uint64_t factorial(int n) {
+  std::uint64_t f = 1;
+  for (int i = 2; i <= n; ++i) f = f > UINT64_MAX / static_cast<std::uint64_t>(i) ? UINT64_MAX : f * i;
+  return f;
+}
+
+int countOf(ObjectSet set) { return __builtin_popcountll(set); }
+
+ObjectSet without(ObjectSet set, int object) { return set & ~(ObjectSet{1} << object); }
+
+}  // namespace
+
+const char* toString(Stage stage) { return stage == Stage::Sequencing ? "sequencing" : "arm planning"; }
+
+ManipulationSequencer::ManipulationSequencer(int objectCount, ObjectStep objectStep, ArmStep armStep)
+    : objectCount_(objectCount), objectStep_(std::move(objectStep)), armStep_(std::move(armStep)) {
+  if (objectCount < 0 || objectCount > 63) throw std::invalid_argument("sequencing supports up to 63 objects");
+}
+
+ManipulationSequencer::StepRecord& ManipulationSequencer::record(int object, ObjectSet atGoal) {
+  return memo_[{object, atGoal}];
+}
+
+const StepVerdict& ManipulationSequencer::objectVerdict(int object, ObjectSet atGoal) {
+  StepRecord& r = record(object, atGoal);
+  if (r.object) {
+    ++stats_.memoHits;
+  } else {
+    ++stats_.objectQueries;
+    r.object = objectStep_(object, atGoal);
+  }
+  return *r.object;
+}
+
+const StepVerdict& ManipulationSequencer::armVerdict(int object, ObjectSet atGoal) {
+  StepRecord& r = record(object, atGoal);
+  if (r.arm) {
+    ++stats_.memoHits;
+  } else {
+    ++stats_.armStageAttempts;
+    r.arm = armStep_(object, atGoal);
+  }
+  return *r.arm;
+}
+
+std::optional<std::size_t> ManipulationSequencer::armStageFails(const std::vector<int>& sequence) {
+  ObjectSet placed = 0;
+  for (std::size_t k = 0; k < sequence.size(); ++k) {
+    if (!armVerdict(sequence[k], placed).feasible) return k;
+    placed |= ObjectSet{1} << sequence[k];
+  }
+  return std::nullopt;
+}
+
+ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet remaining, std::vector<int>& suffix) {
+  if (remaining == 0) {
+    std::vector<int> sequence(suffix.rbegin(), suffix.rend());
+    ++stats_.sequencesConsidered;
+    if (const auto failing = armStageFails(sequence)) {
+      const int object = sequence[*failing];
+      ObjectSet atGoal = 0;
+      for (std::size_t k = 0; k < *failing; ++k) atGoal |= ObjectSet{1} << sequence[k];
+      return {false, std::make_pair(object, atGoal)};
+    }
+    found_ = sequence;
+    return {true, std::nullopt};
+  }
+  if (deadSets_.count(remaining)) {
+    stats_.sequencesConsidered += factorial(countOf(remaining));
+    return {};
+  }
+  const int size = countOf(remaining);
+  const std::uint64_t perChoice = factorial(size - 1);
+  for (int object = 0; object < objectCount_; ++object) {
+    if (!(remaining & (ObjectSet{1} << object))) continue;
+    const ObjectSet atGoal = without(remaining, object);
+    const StepVerdict& verdict = objectVerdict(object, atGoal);
+    const StepRecord& step = record(object, atGoal);
+    const bool armFailed = step.arm && !step.arm->feasible;
+    if (!verdict.feasible || armFailed) {
+      stats_.sequencesConsidered += perChoice;
+      rejections_.push_back({std::vector<int>(suffix.rbegin(), suffix.rend()), object, atGoal,
+                             verdict.feasible ? Stage::ArmPlanning : Stage::Sequencing,
+                             verdict.feasible ? step.arm->reason : verdict.reason, perChoice});
+      continue;
+    }
+    const std::uint64_t before = stats_.sequencesConsidered;
+    suffix.push_back(object);
+    const SearchResult result = search(atGoal, suffix);
+    suffix.pop_back();
+    if (result.found) return result;
+    // The whole subtree of this choice is decided now, whatever was counted inside it.
+    stats_.sequencesConsidered = before + perChoice;
+    if (result.unwindTo && *result.unwindTo != std::make_pair(object, atGoal)) return result;
+    if (result.unwindTo) {
+      rejections_.push_back({std::vector<int>(suffix.rbegin(), suffix.rend()), object, atGoal, Stage::ArmPlanning,
+                             record(object, atGoal).arm->reason, perChoice});
+    }
+  }
+  deadSets_[remaining] = true;
+  return {};
+}
+
+std::optional<std::vector<int>> ManipulationSequencer::run() {
+  if (found_) return found_;
+  const ObjectSet all = objectCount_ == 0 ? 0 : (ObjectSet{1} << objectCount_) - 1;
+  std::vector<int> suffix;
+  search(all, suffix);
+  return found_;
+}
+
+std::optional<Rejection> ManipulationSequencer::classify(const std::vector<int>& sequence) {
+  ObjectSet before = 0;
+  for (int object : sequence) before |= ObjectSet{1} << object;
+  std::vector<int> suffix;
+  for (std::size_t k = sequence.size(); k-- > 0;) {
+    before = without(before, sequence[k]);
+    const StepVerdict& verdict = objectVerdict(sequence[k], before);
+    if (!verdict.feasible) return Rejection{suffix, sequence[k], before, Stage::Sequencing, verdict.reason, 1};
+    suffix.insert(suffix.begin(), sequence[k]);
+  }
+  if (const auto failing = armStageFails(sequence)) {
+    ObjectSet atGoal = 0;
+    for (std::size_t k = 0; k < *failing; ++k) atGoal |= ObjectSet{1} << sequence[k];
+    return Rejection{std::vector<int>(sequence.begin() + static_cast<std::ptrdiff_t>(*failing) + 1, sequence.end()),
+                     sequence[*failing], atGoal, Stage::ArmPlanning, record(sequence[*failing], atGoal).arm->reason, 1};
+  }
+  return std::nullopt;
+}
+
+}  // namespace mamp::sequencing

@@ -1,0 +1,156 @@
+#include "mamp/sequencing/pipeline.h"
+
+#include <chrono>
+
+#include <ompl/base/ScopedState.h>
+
+#include "mamp/core/planning_spaces.h"
+#include "mamp/planners/path_query.h"
+
+namespace mamp::sequencing {
+
+namespace ob = ompl::base;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+}  // namespace
+
+ManipulationPipeline::ManipulationPipeline(SceneGeometryPtr geometry, PipelineConfig config)
+    : geometry_(std::move(geometry)),
+      config_(std::move(config)),
+      transferPlanner_(geometry_, config_),
+      sequencer_(static_cast<int>(geometry_->scene().objects.size()),
+                 [this](int o, ObjectSet s) { return objectStep(o, s); },
+                 [this](int o, ObjectSet s) { return armStep(o, s); }) {}
+
+std::vector<ObjectPlacement> ManipulationPipeline::worldFor(int object, ObjectSet atGoal) const {
+  const Scene& scene = geometry_->scene();
+  std::vector<ObjectPlacement> world;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    if (i == object) continue;
+    const bool placed = atGoal & (ObjectSet{1} << i);
+    world.push_back({i, placed ? *scene.objects[i].goal : scene.objects[i].initial});
+  }
+  return world;
+}
+
+std::string ManipulationPipeline::describeStep(int object, ObjectSet atGoal) const {
+  const Scene& scene = geometry_->scene();
+  std::string text = scene.objects[object].name + " with ";
+  if (atGoal == 0) return text + "every other object at its initial pose";
+  text += "{";
+  bool first = true;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    if (!(atGoal & (ObjectSet{1} << i))) continue;
+    text += (first ? "" : ", ") + scene.objects[i].name;
+    first = false;
+  }
+  return text + "} at their goals";
+}
+
+StepVerdict ManipulationPipeline::objectStep(int object, ObjectSet atGoal) {
+  const auto start = Clock::now();
+  const Scene& scene = geometry_->scene();
+  auto si = makeObjectSpaceInformation(geometry_, object, worldFor(object, atGoal), {config_.planning.collisionStep});
+  ob::ScopedState<> from(si), to(si);
+  setPose(from.get(), scene.objects[object].initial);
+  setPose(to.get(), *scene.objects[object].goal);
+  StepVerdict verdict;
+  if (!si->isValid(from.get())) {
+    verdict.reason = "its initial pose is blocked";
+  } else if (!si->isValid(to.get())) {
+    verdict.reason = "its goal is blocked";
+  } else {
+    const auto outcome = planners::solvePathQuery(si, from.get(), to.get(), config_.planning.objectPlanner,
+                                                  {config_.planning.timeLimit, false});
+    verdict.feasible = outcome.solved;
+    if (!verdict.feasible) verdict.reason = "no object path: " + planners::describeOutcome(outcome);
+  }
+  times_.sequencing += secondsSince(start);
+  return verdict;
+}
+
+StepVerdict ManipulationPipeline::armStep(int object, ObjectSet atGoal) {
+  const auto start = Clock::now();
+  TransferOutcome outcome = transferPlanner_.plan(object, worldFor(object, atGoal));
+  StepVerdict verdict{outcome.success, outcome.failure};
+  transfers_[{object, atGoal}] = std::move(outcome);
+  times_.armPlanning += secondsSince(start);
+  return verdict;
+}
+
+const TransferOutcome* ManipulationPipeline::transferFor(int object, ObjectSet atGoal) const {
+  const auto it = transfers_.find({object, atGoal});
+  return it == transfers_.end() ? nullptr : &it->second;
+}
+
+PipelineResult ManipulationPipeline::run() {
+  const auto start = Clock::now();
+  PipelineResult result;
+  const Scene& scene = geometry_->scene();
+
+  auto t0 = Clock::now();
+  result.checks = runPreliminaryChecks(*geometry_);
+  times_.preliminaryChecks = secondsSince(t0);
+  if (!result.checks.passed()) {
+    result.outcome = PipelineResult::Outcome::CheckFailed;
+    result.times = times_;
+    return result;
+  }
+
+  const auto sequence = sequencer_.run();
+  result.sequencing = sequencer_.stats();
+  result.rejections = sequencer_.rejections();
+  if (!sequence) {
+    result.outcome = PipelineResult::Outcome::NoPlan;
+    times_.total = secondsSince(start);
+    result.times = times_;
+    return result;
+  }
+  result.sequence = *sequence;
+
+  Schedule schedule(scene);
+  ObjectSet placed = 0;
+  for (int object : *sequence) {
+    result.transfers.push_back(transferFor(object, placed)->transfer);
+    schedule.appendSequentially(result.transfers.back());
+    placed |= ObjectSet{1} << object;
+  }
+  result.sequentialMakespan = schedule.makespan();
+
+  t0 = Clock::now();
+  const double maxStep = resolvedMaxStep(config_, scene.workspace);
+  Plan plan;
+  plan.scene = scene.name;
+  plan.sequence = *sequence;
+  plan.maxStep = maxStep;
+  plan.frames = sampleFrames(scene, schedule, maxStep);
+  plan.events = schedule.planEvents();
+  plan.makespan = plan.frames.back().t;
+  times_.frames = secondsSince(t0);
+  result.makespan = plan.makespan;
+
+  times_.total = secondsSince(start);
+  result.times = times_;
+  const auto& stats = result.sequencing;
+  plan.stats = {{"sequences_considered", stats.sequencesConsidered},
+                {"object_queries", stats.objectQueries},
+                {"memo_hits", stats.memoHits},
+                {"arm_stage_attempts", stats.armStageAttempts},
+                {"sequential_makespan", result.sequentialMakespan},
+                {"seconds", {{"preliminary_checks", times_.preliminaryChecks},
+                             {"sequencing", times_.sequencing},
+                             {"arm_planning", times_.armPlanning},
+                             {"parallelization", times_.parallelization},
+                             {"frames", times_.frames},
+                             {"total", times_.total}}},
+                {"object_planner", config_.planning.objectPlanner.describe()},
+                {"arm_planner", config_.planning.armPlanner.describe()},
+                {"seed", config_.planning.seed}};
+  result.plan = std::move(plan);
+  result.outcome = PipelineResult::Outcome::Planned;
+  return result;
+}
+
+}  // namespace mamp::sequencing

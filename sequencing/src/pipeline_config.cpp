@@ -1,0 +1,24 @@
+#include "mamp/sequencing/pipeline_config.h"
+
+#include "mamp/core/planning_spaces.h"
+
+namespace mamp::sequencing {
+
+const std::vector<std::string>& pipelineConfigKeys() {
+  static const std::vector<std::string> keys = {"max_joint_speed", "max_step", "parallelize"};
+  return keys;
+}
+
+void readPipelineConfig(const YamlReader& reader, const YAML::Node& node, PipelineConfig& config) {
+  planners::readPlanningConfig(reader, node, config.planning, pipelineConfigKeys());
+  if (!node || node.IsNull()) return;
+  if (const auto n = node["max_joint_speed"]) config.maxJointSpeed = reader.positiveNumber(n, "max_joint_speed (rad/s)");
+  if (const auto n = node["max_step"]) config.maxStep = reader.positiveNumber(n, "max_step");
+  if (const auto n = node["parallelize"]) config.parallelize = reader.boolean(n, "parallelize");
+}
+
+double resolvedMaxStep(const PipelineConfig& config, const Aabb2& workspace) {
+  return config.maxStep > 0.0 ? config.maxStep : defaultCollisionStep(workspace);
+}
+
+}  // namespace mamp::sequencing

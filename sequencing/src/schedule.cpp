@@ -1,0 +1,160 @@
+#include "mamp/sequencing/schedule.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mamp/core/arm_kinematics.h"
+#include "mamp/core/grasping.h"
+
+namespace mamp::sequencing {
+
+namespace {
+
+/// Waypoint interval and fraction of local time `tau` in a motion.
+std::pair<std::size_t, double> locate(const Motion& motion, double tau) {
+  const auto& times = motion.times;
+  if (tau <= 0.0 || times.size() < 2) return {0, 0.0};
+  if (tau >= times.back()) return {times.size() - 2, 1.0};
+  const std::size_t w = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tau) - times.begin()) - 1;
+  const double span = times[w + 1] - times[w];
+  return {w, span > 0.0 ? (tau - times[w]) / span : 1.0};
+}
+
+/// The arm configurations of a carry motion at local time `tau`: inverse kinematics at the
+/// interpolated object pose, so that every holder's wrist stays exactly on its grasp point.
+std::vector<ArmConfig> carryConfigs(const Scene& scene, const Motion& motion, std::size_t w, double f) {
+  std::vector<ArmConfig> configs;
+  if (f <= 0.0) return motion.configs[w];
+  if (f >= 1.0) return motion.configs[w + 1];
+  const Pose2 pose = interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
+  for (std::size_t k = 0; k < motion.arms.size(); ++k) {
+    const auto q = holdConfiguration(scene, motion.object, pose, motion.grasp.holds[k]);
+    configs.push_back(q ? *q : interpolate(motion.configs[w][k], motion.configs[w + 1][k], f));
+  }
+  return configs;
+}
+
+}  // namespace
+
+void Schedule::appendSequentially(const ObjectTransfer& transfer) {
+  double t = makespan();
+  for (const auto& item : transfer.items) {
+    if (item.motion) {
+      motions_.push_back({*item.motion, t});
+      t += item.motion->duration();
+    } else if (item.event) {
+      events_.push_back({*item.event, t});
+    }
+  }
+}
+
+double Schedule::makespan() const {
+  double end = 0.0;
+  for (const auto& m : motions_) end = std::max(end, m.end());
+  for (const auto& e : events_) end = std::max(end, e.t);
+  return end;
+}
+
+ArmConfig Schedule::armAt(int arm, double t) const {
+  const ScheduledMotion* latest = nullptr;
+  for (const auto& m : motions_)
+    if (m.start <= t && m.motion.movesArm(arm) && (!latest || m.start >= latest->start)) latest = &m;
+  if (!latest) return scene_->arms[arm].rest;
+  const Motion& motion = latest->motion;
+  const std::size_t k = static_cast<std::size_t>(
+      std::find(motion.arms.begin(), motion.arms.end(), arm) - motion.arms.begin());
+  const auto [w, f] = locate(motion, t - latest->start);
+  if (motion.configs.size() < 2) return motion.configs.back()[k];
+  if (motion.kind == Motion::Kind::Carry) return carryConfigs(*scene_, motion, w, f)[k];
+  return interpolate(motion.configs[w][k], motion.configs[w + 1][k], f);
+}
+
+Pose2 Schedule::objectAt(int object, double t) const {
+  const ScheduledMotion* latest = nullptr;
+  for (const auto& m : motions_)
+    if (m.start <= t && m.motion.kind == Motion::Kind::Carry && m.motion.object == object &&
+        (!latest || m.start >= latest->start))
+      latest = &m;
+  if (!latest) return scene_->objects[object].initial;
+  const Motion& motion = latest->motion;
+  const auto [w, f] = locate(motion, t - latest->start);
+  if (motion.objectPoses.size() < 2) return motion.objectPoses.back();
+  return interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
+}
+
+WorldState Schedule::stateAt(double t) const {
+  WorldState state;
+  for (int a = 0; a < static_cast<int>(scene_->arms.size()); ++a) state.arms.push_back(armAt(a, t));
+  for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o) state.objects.push_back(objectAt(o, t));
+  state.holding.assign(scene_->arms.size(), std::nullopt);
+  std::vector<const ScheduledEvent*> ordered;
+  for (const auto& e : events_) ordered.push_back(&e);
+  std::stable_sort(ordered.begin(), ordered.end(), [](const auto* a, const auto* b) { return a->t < b->t; });
+  for (const auto* e : ordered) {
+    if (e->t > t) break;
+    if (e->t < t)
+      for (int arm : e->event.fromArms) state.holding[arm].reset();
+    for (const auto& [arm, hold] : e->event.holdsTaken) state.holding[arm] = hold;
+  }
+  return state;
+}
+
+std::vector<PlanEvent> Schedule::planEvents() const {
+  std::vector<PlanEvent> out;
+  for (const auto& e : events_) out.push_back({e.t, e.event.type, e.event.object, e.event.fromArms, e.event.toArms});
+  std::stable_sort(out.begin(), out.end(), [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
+  return out;
+}
+
+double largestDisplacement(const Scene& scene, const WorldState& a, const WorldState& b) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < scene.arms.size(); ++i) {
+    const ArmPose pa = forwardKinematics(scene.arms[i], a.arms[i]);
+    const ArmPose pb = forwardKinematics(scene.arms[i], b.arms[i]);
+    largest = std::max({largest, (pa.elbow - pb.elbow).norm(), (pa.wrist - pb.wrist).norm()});
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    for (const auto& v : scene.objects[i].polygon.vertices)
+      largest = std::max(largest, (transformPoint(a.objects[i], v) - transformPoint(b.objects[i], v)).norm());
+  return largest;
+}
+
+namespace {
+
+PlanFrame toFrame(double t, const WorldState& state) { return {t, state.arms, state.objects, state.holding}; }
+
+void fillBetween(const Scene& scene, const Schedule& schedule, double maxStep, double ta, const WorldState& a,
+                 double tb, const WorldState& b, int depth, std::vector<PlanFrame>& frames) {
+  if (depth > 40 || tb - ta < 1e-9 || largestDisplacement(scene, a, b) <= maxStep) return;
+  const double tm = 0.5 * (ta + tb);
+  const WorldState m = schedule.stateAt(tm);
+  fillBetween(scene, schedule, maxStep, ta, a, tm, m, depth + 1, frames);
+  frames.push_back(toFrame(tm, m));
+  fillBetween(scene, schedule, maxStep, tm, m, tb, b, depth + 1, frames);
+}
+
+}  // namespace
+
+std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep) {
+  std::vector<double> breaks{0.0, schedule.makespan()};
+  for (const auto& m : schedule.motions())
+    for (double tau : m.motion.times) breaks.push_back(m.start + tau);
+  for (const auto& e : schedule.events()) breaks.push_back(e.t);
+  std::sort(breaks.begin(), breaks.end());
+  std::vector<double> times;
+  for (double t : breaks)
+    if (times.empty() || t - times.back() > 1e-9) times.push_back(t);
+
+  std::vector<PlanFrame> frames;
+  WorldState previous = schedule.stateAt(times.front());
+  frames.push_back(toFrame(times.front(), previous));
+  for (std::size_t i = 1; i < times.size(); ++i) {
+    const WorldState next = schedule.stateAt(times[i]);
+    fillBetween(scene, schedule, maxStep, times[i - 1], previous, times[i], next, 0, frames);
+    frames.push_back(toFrame(times[i], next));
+    previous = next;
+  }
+  return frames;
+}
+
+}  // namespace mamp::sequencing

@@ -1,0 +1,381 @@
+#include "mamp/sequencing/transfer_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <ompl/base/ScopedState.h>
+
+#include "mamp/core/arm_space.h"
+#include "mamp/planners/path_query.h"
+
+namespace mamp::sequencing {
+
+namespace ob = ompl::base;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Upper bound on how far any point of the holding arms moves between two sets of configs.
+double armsDisplacement(const Scene& scene, const Grasp& grasp, const std::vector<ArmConfig>& a,
+                        const std::vector<ArmConfig>& b) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k < grasp.holds.size(); ++k)
+    largest = std::max(largest, maxLinkDisplacement(scene.arms[grasp.holds[k].arm], a[k], b[k]));
+  return largest;
+}
+
+std::vector<int> armsOf(const std::vector<ArmHold>& holds) {
+  std::vector<int> arms;
+  for (const auto& h : holds) arms.push_back(h.arm);
+  return arms;
+}
+
+EventType switchType(const Grasp& from, const Grasp& to) {
+  std::vector<int> a = armsOf(from.holds), b = armsOf(to.holds);
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  if (a != b) return EventType::Handoff;
+  for (const auto& h : from.holds)
+    if (h.graspPoint != TransferPlanner::graspPointOf(to, h.arm)) return from.holds.size() > 1 ? EventType::Swap : EventType::Regrasp;
+  return EventType::Regrasp;  // same points, another elbow branch
+}
+
+}  // namespace
+
+int TransferPlanner::graspPointOf(const Grasp& grasp, int arm) {
+  for (const auto& h : grasp.holds)
+    if (h.arm == arm) return h.graspPoint;
+  return -1;
+}
+
+int TransferPlanner::holdIndex(const Grasp& grasp, int arm) {
+  for (std::size_t k = 0; k < grasp.holds.size(); ++k)
+    if (grasp.holds[k].arm == arm) return static_cast<int>(k);
+  return -1;
+}
+
+class TransferPlanner::Builder {
+ public:
+  Builder(const TransferPlanner& owner, int object, const std::vector<ObjectPlacement>& world, TransferOutcome& out)
+      : owner_(owner),
+        geometry_(*owner.geometry_),
+        scene_(geometry_.scene()),
+        object_(object),
+        world_(world),
+        out_(out),
+        grasps_(candidateGrasps(scene_, object)),
+        rest_(geometry_.restConfigs()),
+        current_(rest_) {
+    out_.transfer.object = object;
+  }
+
+  bool run() {
+    auto t0 = Clock::now();
+    const bool pathFound = planObjectPath();
+    out_.objectPathSeconds = secondsSince(t0);
+    if (!pathFound) return false;
+    t0 = Clock::now();
+    // Where one grasp's region ends just as the next begins, the overlap may fall between two
+    // samples: sample the path more finely and try again.
+    bool chosen = false;
+    for (int refinement = 0; refinement < 4 && !chosen; ++refinement) {
+      samplePath(owner_.step_ / (1 << refinement));
+      chosen = chooseGrasps();
+    }
+    out_.graspSelectionSeconds = secondsSince(t0);
+    if (!chosen) return false;
+    t0 = Clock::now();
+    const bool built = buildItems();
+    out_.armPathSeconds = secondsSince(t0);
+    return built;
+  }
+
+ private:
+  struct Interval {
+    int grasp;
+    std::size_t from, to;  // sample indices, inclusive
+  };
+
+  bool fail(const std::string& why) {
+    out_.failure = why;
+    return false;
+  }
+
+  const std::string& name() const { return scene_.objects[object_].name; }
+
+  bool planObjectPath() {
+    const auto geometry = owner_.geometry_;
+    const int object = object_;
+    const auto rest = rest_;
+    auto si = makeObjectSpaceInformation(geometry, object, world_, {owner_.config_.planning.collisionStep},
+                                         {[geometry, object, rest](const Pose2& pose) {
+                                           return isGraspable(*geometry, object, pose, rest);
+                                         }});
+    ob::ScopedState<> start(si), goal(si);
+    setPose(start.get(), scene_.objects[object_].initial);
+    setPose(goal.get(), *scene_.objects[object_].goal);
+    const auto outcome =
+        planners::solvePathQuery(si, start.get(), goal.get(), owner_.config_.planning.objectPlanner,
+                                 {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
+    if (!outcome.solved)
+      return fail("no graspable path for " + name() + ": " + planners::describeOutcome(outcome));
+    for (const auto* state : outcome.path->getStates()) waypoints_.push_back(poseOf(state));
+    return true;
+  }
+
+  /// Samples along the path, no point of the object more than `spacing` apart.
+  void samplePath(double spacing) {
+    const double radius = geometry_.objectShape(object_).boundingRadius();
+    poses_ = {waypoints_.front()};
+    for (std::size_t i = 1; i < waypoints_.size(); ++i) {
+      const Pose2& a = waypoints_[i - 1];
+      const Pose2& b = waypoints_[i];
+      const double travel = (b.position() - a.position()).norm() + radius * std::abs(angleDifference(a.theta, b.theta));
+      const int n = std::max(1, static_cast<int>(std::ceil(travel / spacing)));
+      for (int k = 1; k <= n; ++k) poses_.push_back(interpolate(a, b, static_cast<double>(k) / n));
+    }
+    configs_.assign(grasps_.size(), std::vector<std::optional<std::vector<ArmConfig>>>(poses_.size()));
+    known_.assign(grasps_.size(), std::vector<char>(poses_.size(), 0));
+    segment_.assign(grasps_.size(), std::vector<signed char>(poses_.size(), -1));
+    intervals_.clear();
+    out_.transfer.grasps.clear();
+  }
+
+  const std::optional<std::vector<ArmConfig>>& configsAt(int g, std::size_t i) {
+    if (!known_[g][i]) {
+      known_[g][i] = 1;
+      configs_[g][i] = graspConfiguration(geometry_, object_, poses_[i], grasps_[g], rest_);
+    }
+    return configs_[g][i];
+  }
+
+  /// Points between samples i and i + 1 at which the arms of grasp g move at most one step
+  /// apart (bisecting the object's motion), or nothing when the grasp fails in between.
+  std::optional<std::vector<std::pair<Pose2, std::vector<ArmConfig>>>> refine(int g, std::size_t i) {
+    std::vector<std::pair<Pose2, std::vector<ArmConfig>>> points;
+    const auto& a = configsAt(g, i);
+    const auto& b = configsAt(g, i + 1);
+    if (!a || !b) return std::nullopt;
+    if (!bisect(g, poses_[i], *a, poses_[i + 1], *b, 0, points)) return std::nullopt;
+    return points;
+  }
+
+  bool bisect(int g, const Pose2& pa, const std::vector<ArmConfig>& a, const Pose2& pb,
+              const std::vector<ArmConfig>& b, int depth, std::vector<std::pair<Pose2, std::vector<ArmConfig>>>& out) {
+    if (armsDisplacement(scene_, grasps_[g], a, b) <= owner_.step_) return true;
+    if (depth >= 12) return false;  // a singularity: the arms would jump
+    const Pose2 mid = interpolate(pa, pb, 0.5);
+    const auto configs = graspConfiguration(geometry_, object_, mid, grasps_[g], rest_);
+    if (!configs) return false;
+    if (!bisect(g, pa, a, mid, *configs, depth + 1, out)) return false;
+    out.emplace_back(mid, *configs);
+    return bisect(g, mid, *configs, pb, b, depth + 1, out);
+  }
+
+  bool segmentOk(int g, std::size_t i) {
+    signed char& s = segment_[g][i];
+    if (s < 0) s = refine(g, i) ? 1 : 0;
+    return s == 1;
+  }
+
+  /// Last sample index reachable from `from` keeping grasp g (from itself if only valid there).
+  std::size_t runEnd(int g, std::size_t from) {
+    std::size_t end = from;
+    while (end + 1 < poses_.size() && segmentOk(g, end)) ++end;
+    return end;
+  }
+
+  bool chooseGrasps() {
+    const std::size_t last = poses_.size() - 1;
+    int best = -1;
+    std::size_t bestEnd = 0;
+    for (int g = 0; g < static_cast<int>(grasps_.size()); ++g) {
+      if (!configsAt(g, 0)) continue;
+      const std::size_t end = runEnd(g, 0);
+      if (best < 0 || end > bestEnd) best = g, bestEnd = end;
+    }
+    if (best < 0) return fail("no grasp of " + name() + " is realisable at its initial pose");
+    intervals_.push_back({best, 0, bestEnd});
+    while (intervals_.back().to < last) {
+      const Interval& current = intervals_.back();
+      // Switch as late as possible (just before the grasp fails), to the grasp valid longest.
+      int next = -1;
+      std::size_t at = 0, nextEnd = 0;
+      for (std::size_t s = current.to + 1; s-- > current.from + (intervals_.size() > 1 ? 1 : 0) && next < 0;) {
+        for (int g = 0; g < static_cast<int>(grasps_.size()); ++g) {
+          if (g == current.grasp || !configsAt(g, s)) continue;
+          const std::size_t end = runEnd(g, s);
+          if (end > current.to && (next < 0 || end > nextEnd)) next = g, at = s, nextEnd = end;
+        }
+      }
+      if (next < 0) {
+        const Pose2& p = poses_[current.to];
+        return fail("no grasp of " + name() + " takes over from " + describe(scene_, grasps_[current.grasp]) +
+                    " near (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                    "): the path crosses from one arm's reach to another's where they do not overlap");
+      }
+      intervals_.back().to = at;
+      intervals_.push_back({next, at, nextEnd});
+    }
+    for (const auto& interval : intervals_) out_.transfer.grasps.push_back(grasps_[interval.grasp]);
+    return true;
+  }
+
+  bool transit(int arm, const ArmConfig& target) {
+    if (jointTravelTime(current_[arm], target, 1.0) < 1e-12) return true;
+    auto si = makeArmSpaceInformation(owner_.geometry_, arm, current_, {owner_.config_.planning.collisionStep});
+    ob::ScopedState<> start(si), goal(si);
+    setArmConfig(start.get(), current_[arm]);
+    setArmConfig(goal.get(), target);
+    ++out_.armQueries;
+    const auto outcome =
+        planners::solvePathQuery(si, start.get(), goal.get(), owner_.config_.planning.armPlanner,
+                                 {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
+    if (!outcome.solved)
+      return fail("no transit path for " + scene_.arms[arm].name + " while moving " + name() + ": " +
+                  planners::describeOutcome(outcome));
+    Motion motion;
+    motion.kind = Motion::Kind::Transit;
+    motion.arms = {arm};
+    for (const auto* state : outcome.path->getStates()) motion.configs.push_back({armConfigOf(state)});
+    motion.configs.back() = {target};  // exact, not re-wrapped
+    timeMotion(motion, owner_.config_.maxJointSpeed);
+    items().push_back({motion, std::nullopt});
+    current_[arm] = target;
+    return true;
+  }
+
+  void event(EventType type, std::vector<int> from, const Grasp* taking) {
+    GraspEvent e;
+    e.type = type;
+    e.object = object_;
+    e.fromArms = std::move(from);
+    if (taking) {
+      for (const auto& h : taking->holds) {
+        e.toArms.push_back(h.arm);
+        e.holdsTaken.emplace_back(h.arm, HeldGrasp{object_, h.graspPoint});
+      }
+    }
+    items().push_back({std::nullopt, e});
+  }
+
+  bool approach(const Grasp& holds, std::size_t sample, int grasp) {
+    const auto& configs = *configsAt(grasp, sample);
+    for (std::size_t k = 0; k < holds.holds.size(); ++k) {
+      const ArmHold& h = holds.holds[k];
+      if (!transit(h.arm, configs[TransferPlanner::holdIndex(grasps_[grasp], h.arm)])) return false;
+    }
+    return true;
+  }
+
+  bool carry(const Interval& interval) {
+    Motion motion;
+    motion.kind = Motion::Kind::Carry;
+    motion.object = object_;
+    motion.grasp = grasps_[interval.grasp];
+    motion.arms = armsOf(motion.grasp.holds);
+    for (std::size_t i = interval.from; i <= interval.to; ++i) {
+      if (i > interval.from) {
+        const auto between = refine(interval.grasp, i - 1);
+        if (!between) return fail("internal: grasp interval of " + name() + " broke while building it");
+        for (const auto& [pose, configs] : *between) {
+          motion.objectPoses.push_back(pose);
+          motion.configs.push_back(configs);
+        }
+      }
+      motion.objectPoses.push_back(poses_[i]);
+      motion.configs.push_back(*configsAt(interval.grasp, i));
+    }
+    // Inverse kinematics on a fixed elbow branch is continuous: assert it stayed so.
+    for (std::size_t w = 1; w < motion.configs.size(); ++w)
+      if (armsDisplacement(scene_, motion.grasp, motion.configs[w - 1], motion.configs[w]) > owner_.step_ * (1 + 1e-9))
+        return fail("internal: discontinuous carrying motion for " + name());
+    timeMotion(motion, owner_.config_.maxJointSpeed);
+    items().push_back({motion, std::nullopt});
+    for (std::size_t k = 0; k < motion.arms.size(); ++k) current_[motion.arms[k]] = motion.finalConfig(k);
+    return true;
+  }
+
+  bool buildItems() {
+    const Interval& first = intervals_.front();
+    if (!approach(grasps_[first.grasp], first.from, first.grasp)) return false;
+    event(EventType::Grasp, {}, &grasps_[first.grasp]);
+    for (std::size_t k = 0; k < intervals_.size(); ++k) {
+      const Interval& interval = intervals_[k];
+      if (!carry(interval)) return false;
+      const Grasp& held = grasps_[interval.grasp];
+      if (k + 1 == intervals_.size()) {
+        event(EventType::Release, armsOf(held.holds), nullptr);
+        for (int arm : sortedArms(held.holds))
+          if (!transit(arm, rest_[arm])) return false;
+        break;
+      }
+      // Switch: the object is put down in place; the releasing arms move clear, then the new
+      // arms come to the new grasp. Holds common to both grasps stay.
+      const Interval& nextInterval = intervals_[k + 1];
+      const Grasp& next = grasps_[nextInterval.grasp];
+      std::vector<ArmHold> releasing, taking;
+      for (const auto& h : held.holds)
+        if (std::find(next.holds.begin(), next.holds.end(), h) == next.holds.end()) releasing.push_back(h);
+      for (const auto& h : next.holds)
+        if (std::find(held.holds.begin(), held.holds.end(), h) == held.holds.end()) taking.push_back(h);
+      event(EventType::Release, armsOf(releasing), nullptr);
+      for (int arm : sortedArms(releasing))
+        if (!transit(arm, rest_[arm])) return false;
+      const auto& configs = *configsAt(nextInterval.grasp, nextInterval.from);
+      for (const auto& h : taking)
+        if (!transit(h.arm, configs[holdIndex(next, h.arm)])) return false;
+      const EventType type = switchType(held, next);
+      Grasp taken{taking};
+      event(type, armsOf(releasing), &taken);
+      if (type == EventType::Handoff) ++out_.transfer.handoffs;
+      if (type == EventType::Swap) ++out_.transfer.swaps;
+      if (type == EventType::Regrasp) ++out_.transfer.regrasps;
+    }
+    return true;
+  }
+
+  static std::vector<int> sortedArms(const std::vector<ArmHold>& holds) {
+    std::vector<int> arms = armsOf(holds);
+    std::sort(arms.begin(), arms.end());
+    return arms;
+  }
+
+  std::vector<PathItem>& items() { return out_.transfer.items; }
+
+  const TransferPlanner& owner_;
+  const SceneGeometry& geometry_;
+  const Scene& scene_;
+  int object_;
+  const std::vector<ObjectPlacement>& world_;
+  TransferOutcome& out_;
+  std::vector<Grasp> grasps_;
+  std::vector<ArmConfig> rest_;
+  std::vector<ArmConfig> current_;
+  std::vector<Pose2> waypoints_;  // the planned object path
+  std::vector<Pose2> poses_;      // its samples
+  std::vector<std::vector<std::optional<std::vector<ArmConfig>>>> configs_;
+  std::vector<std::vector<char>> known_;
+  std::vector<std::vector<signed char>> segment_;
+  std::vector<Interval> intervals_;
+};
+
+TransferPlanner::TransferPlanner(SceneGeometryPtr geometry, PipelineConfig config)
+    : geometry_(std::move(geometry)), config_(std::move(config)) {
+  step_ = resolvedCollisionStep({config_.planning.collisionStep}, geometry_->scene().workspace);
+}
+
+TransferOutcome TransferPlanner::plan(int object, const std::vector<ObjectPlacement>& world) const {
+  TransferOutcome outcome;
+  Builder builder(*this, object, world, outcome);
+  outcome.success = builder.run();
+  if (!outcome.success) outcome.transfer.items.clear();
+  return outcome;
+}
+
+}  // namespace mamp::sequencing

@@ -1,0 +1,67 @@
+#include "mamp/core/scene_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include "mamp/core/exact_geometry.h"
+#include "mamp/core/scene_loader.h"
+
+namespace mamp {
+namespace {
+
+Scene clearanceScene() {
+  return parseScene(
+      "name: clearance\n"
+      "workspace: {min: [0, 0], max: [10, 10]}\n"
+      "obstacles:\n"
+      "  - {name: wall, polygon: [[5, 0], [6, 0], [6, 10], [5, 10]]}\n"
+      "arms:\n"
+      "  - {name: A, base: [1, 9], links: [2, 2], link_width: 0.2, rest: [0, 0, 0]}\n"
+      "  - {name: B, base: [1, 1], links: [2, 2], link_width: 0.2, rest: [0, 0, 0]}\n"
+      "objects:\n"
+      "  - {name: box, polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]], arms_required: 1,\n"
+      "     grasps: [[0, 0]], initial: [2, 5, 0]}\n",
+      "clearance.yaml");
+}
+
+TEST(SceneGeometry, PlacementsKeepTheClearanceFromObstaclesObjectsAndWalls) {
+  const SceneGeometry exact(clearanceScene(), 0.0);
+  const SceneGeometry spaced(clearanceScene(), 0.1);
+  const Pose2 near{4.45, 5.0, 0.0};  // 0.05 from the wall
+  EXPECT_LT(exact.firstObstacleHit(0, near), 0);
+  EXPECT_EQ(spaced.firstObstacleHit(0, near), 0);
+  const Pose2 clear{4.35, 5.0, 0.0};  // 0.15 from the wall
+  EXPECT_LT(spaced.firstObstacleHit(0, clear), 0);
+  const Pose2 byTheWall{0.55, 5.0, 0.0};  // 0.05 from the workspace's left side
+  EXPECT_TRUE(exact.insideWorkspace(0, byTheWall));
+  EXPECT_FALSE(spaced.insideWorkspace(0, byTheWall));
+  // Two objects: the moving one keeps the clearance from the one held still.
+  EXPECT_FALSE(exact.objectsCollide(0, {2, 5, 0}, 0, {3.05, 5, 0}));
+  EXPECT_TRUE(spaced.objectsCollide(0, {2, 5, 0}, 0, {3.05, 5, 0}));
+  // The grown outline contains every point within the clearance of the object.
+  const Polygon grown = spaced.clearanceShape(0).polygon();
+  for (const Vec2& probe : {Vec2(0.59, 0.0), Vec2(0.0, -0.59), Vec2(0.57, 0.57)})
+    EXPECT_TRUE(exact::pointInPolygon(probe, grown)) << probe.transpose();
+  EXPECT_EQ(spaced.clearance(), 0.1);
+}
+
+TEST(SceneGeometry, ArmLinksKeepTheClearanceFromEachOther) {
+  // A hangs down from (1, 9) to (1, 5); B stands up from (1, 1). With B's second link 0.25 short,
+  // the wrists' capsules (radius 0.1) are 0.05 apart: clear exactly, too close for 0.1.
+  Scene scene = clearanceScene();
+  scene.arms[1].link2 = 1.75;
+  const ArmConfig down{-kPi / 2, 0, 0};
+  const ArmConfig up{kPi / 2, 0, 0};
+  EXPECT_FALSE(SceneGeometry(scene, 0.0).armsCollide(0, down, 1, up));
+  const SceneGeometry spaced(scene, 0.1);
+  EXPECT_TRUE(spaced.armsCollide(0, down, 1, up));
+  EXPECT_TRUE(spaced.armsCollide(1, up, 0, down));
+  EXPECT_FALSE(SceneGeometry(scene, 0.04).armsCollide(0, down, 1, up));
+}
+
+TEST(SceneGeometry, DefaultClearanceIsHalfTheDefaultCollisionStep) {
+  const SceneGeometry geometry(clearanceScene());
+  EXPECT_DOUBLE_EQ(geometry.clearance(), 0.005 * 10.0);
+}
+
+}  // namespace
+}  // namespace mamp
