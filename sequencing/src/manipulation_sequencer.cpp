@@ -61,10 +61,12 @@ std::optional<std::size_t> ManipulationSequencer::armStageFails(const std::vecto
   return std::nullopt;
 }
 
-ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet remaining, std::vector<int>& suffix) {
+ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet remaining,
+                                                                  std::vector<int>& suffix) {
   if (remaining == 0) {
     std::vector<int> sequence(suffix.rbegin(), suffix.rend());
     ++stats_.sequencesConsidered;
+    if (armStageObserver_) armStageObserver_(sequence);
     if (const auto failing = armStageFails(sequence)) {
       const int object = sequence[*failing];
       ObjectSet atGoal = 0;
@@ -74,10 +76,17 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
     found_ = sequence;
     return {true, std::nullopt};
   }
-  if (deadSets_.count(remaining)) {
+  // The objects after this set, in order: they end every rejection made below this node.
+  const std::vector<int> after(suffix.rbegin(), suffix.rend());
+  if (const auto dead = deadSets_.find(remaining); dead != deadSets_.end()) {
     stats_.sequencesConsidered += factorial(countOf(remaining));
+    for (Rejection r : dead->second) {  // the same failures, now under this suffix
+      r.suffix.insert(r.suffix.end(), after.begin(), after.end());
+      rejections_.push_back(std::move(r));
+    }
     return {};
   }
+  const std::size_t firstRejection = rejections_.size();
   const int size = countOf(remaining);
   const std::uint64_t perChoice = factorial(size - 1);
   for (int object = 0; object < objectCount_; ++object) {
@@ -88,12 +97,13 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
     const bool armFailed = step.arm && !step.arm->feasible;
     if (!verdict.feasible || armFailed) {
       stats_.sequencesConsidered += perChoice;
-      rejections_.push_back({std::vector<int>(suffix.rbegin(), suffix.rend()), object, atGoal,
+      rejections_.push_back({after, object, atGoal,
                              verdict.feasible ? Stage::ArmPlanning : Stage::Sequencing,
                              verdict.feasible ? step.arm->reason : verdict.reason, perChoice});
       continue;
     }
     const std::uint64_t before = stats_.sequencesConsidered;
+    const std::size_t rejectionsBefore = rejections_.size();
     suffix.push_back(object);
     const SearchResult result = search(atGoal, suffix);
     suffix.pop_back();
@@ -102,16 +112,24 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
     stats_.sequencesConsidered = before + perChoice;
     if (result.unwindTo && *result.unwindTo != std::make_pair(object, atGoal)) return result;
     if (result.unwindTo) {
-      rejections_.push_back({std::vector<int>(suffix.rbegin(), suffix.rend()), object, atGoal, Stage::ArmPlanning,
-                             record(object, atGoal).arm->reason, perChoice});
+      // The arm failure disqualifies what the subtree had not already rejected.
+      std::uint64_t rejectedBelow = 0;
+      for (std::size_t i = rejectionsBefore; i < rejections_.size(); ++i)
+        rejectedBelow += rejections_[i].sequences;
+      rejections_.push_back({after, object, atGoal, Stage::ArmPlanning,
+                             record(object, atGoal).arm->reason, perChoice - rejectedBelow});
     }
   }
-  deadSets_[remaining] = true;
+  std::vector<Rejection> proof(rejections_.begin() + static_cast<std::ptrdiff_t>(firstRejection),
+                               rejections_.end());
+  for (Rejection& r : proof) r.suffix.resize(r.suffix.size() - after.size());
+  deadSets_[remaining] = std::move(proof);
   return {};
 }
 
 std::optional<std::vector<int>> ManipulationSequencer::run() {
-  if (found_) return found_;
+  if (ran_) return found_;
+  ran_ = true;
   const ObjectSet all = objectCount_ == 0 ? 0 : (ObjectSet{1} << objectCount_) - 1;
   std::vector<int> suffix;
   search(all, suffix);
@@ -120,7 +138,13 @@ std::optional<std::vector<int>> ManipulationSequencer::run() {
 
 std::optional<Rejection> ManipulationSequencer::classify(const std::vector<int>& sequence) {
   ObjectSet before = 0;
-  for (int object : sequence) before |= ObjectSet{1} << object;
+  for (int object : sequence) {
+    if (object < 0 || object >= objectCount_ || (before & (ObjectSet{1} << object)))
+      throw std::invalid_argument("classify: not a permutation of the objects");
+    before |= ObjectSet{1} << object;
+  }
+  if (sequence.size() != static_cast<std::size_t>(objectCount_))
+    throw std::invalid_argument("classify: not a permutation of the objects");
   std::vector<int> suffix;
   for (std::size_t k = sequence.size(); k-- > 0;) {
     before = without(before, sequence[k]);

@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mamp::sequencing {
@@ -30,7 +31,9 @@ struct StepVerdict {
 };
 
 /// A group of sequences disqualified by one failed step: every sequence that ends with `suffix`
-/// and puts `object` right after exactly `atGoal`.
+/// and puts `object` right after exactly `atGoal`. After a failed run() the groups partition the
+/// n! sequences: `sequences` counts only those not already disqualified by an earlier rejection
+/// (an arm-stage failure found at the end of a subtree counts what that subtree had left).
 struct Rejection {
   std::vector<int> suffix;  // the objects after `object`, in order (empty when it is last)
   int object = -1;
@@ -56,12 +59,19 @@ class ManipulationSequencer {
 
   ManipulationSequencer(int objectCount, ObjectStep objectStep, ArmStep armStep);
 
+  /// Called with every complete sequence handed to the arm stage by run(), before it is planned.
+  using ArmStageObserver = std::function<void(const std::vector<int>& sequence)>;
+
   /// The first sequence (in search order) that passes both stages, or nothing when none does.
+  /// Searches once; later calls return the same answer without planning or counting anything.
   std::optional<std::vector<int>> run();
 
   /// The verdict on one given sequence, planning any step not yet in the memo: the first failing
   /// step (checked backward for objects, then forward for arms), or nothing when it is valid.
+  /// Throws std::invalid_argument unless `sequence` is a permutation of 0..objectCount-1.
   std::optional<Rejection> classify(const std::vector<int>& sequence);
+
+  void setArmStageObserver(ArmStageObserver observer) { armStageObserver_ = std::move(observer); }
 
   const SequencingStats& stats() const { return stats_; }
   const std::vector<Rejection>& rejections() const { return rejections_; }
@@ -88,9 +98,13 @@ class ManipulationSequencer {
   ObjectStep objectStep_;
   ArmStep armStep_;
   std::map<std::pair<int, ObjectSet>, StepRecord> memo_;
-  std::map<ObjectSet, bool> deadSets_;  // remaining sets proven to admit no valid order
+  ArmStageObserver armStageObserver_;
+  // Remaining sets proven to admit no valid order, with the rejections that proved it (their
+  // suffixes relative to the set), replayed whenever the set is reached again.
+  std::map<ObjectSet, std::vector<Rejection>> deadSets_;
   std::vector<Rejection> rejections_;
   std::optional<std::vector<int>> found_;
+  bool ran_ = false;
   SequencingStats stats_;
 };
 

@@ -1,0 +1,212 @@
+// Acceptance tests of the whole manipulation planner on the bundled scenes. Every plan produced
+// here goes through the plan validator.
+#include "mamp/sequencing/pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "mamp/core/scene_loader.h"
+#include "mamp/planners/planner_registry.h"
+#include "mamp/sequencing/plan_validator.h"
+#include "support/test_paths.h"
+
+namespace mamp::sequencing {
+namespace {
+
+struct Planned {
+  std::shared_ptr<const SceneGeometry> geometry;
+  std::unique_ptr<ManipulationPipeline> pipeline;
+  PipelineResult result;
+};
+
+PipelineConfig configFor(const std::string& planner) {
+  PipelineConfig config;
+  if (planner != "pf") {
+    config.planning.objectPlanner = planners::PlannerSpec(planner);
+    config.planning.armPlanner = planners::PlannerSpec(planner);
+    config.planning.timeLimit = 1.0;  // sampling planners cannot prove failure: keep it short
+  }
+  return config;
+}
+
+Planned plan(const std::string& sceneFile, const PipelineConfig& config) {
+  Planned p;
+  const Scene scene = loadScene(test::sourcePath("scenes/" + sceneFile));
+  p.geometry = std::make_shared<const SceneGeometry>(scene, planners::resolvedClearance(config.planning, scene.workspace));
+  p.pipeline = std::make_unique<ManipulationPipeline>(p.geometry, config);
+  p.result = p.pipeline->run();
+  return p;
+}
+
+std::vector<int> indices(const Scene& scene, const std::vector<std::string>& names) {
+  std::vector<int> out;
+  for (const auto& n : names) out.push_back(scene.objectIndex(n));
+  return out;
+}
+
+/// The plan exists and the validator accepts it.
+void expectValidPlan(const Planned& p) {
+  ASSERT_EQ(p.result.outcome, PipelineResult::Outcome::Planned);
+  ASSERT_TRUE(p.result.plan.has_value());
+  const ValidationReport report = validatePlan(p.geometry->scene(), *p.result.plan);
+  EXPECT_TRUE(report.valid()) << report.summary() << "\n"
+                              << (report.violations.empty() ? "" : formatViolation(report.violations.front()));
+  EXPECT_GT(p.result.plan->frames.size(), 10u);
+}
+
+bool hasEvent(const Scene& scene, const Plan& plan, EventType type, const std::string& object,
+              const std::vector<std::string>& from, const std::vector<std::string>& to) {
+  for (const auto& e : plan.events) {
+    if (e.type != type || scene.objects[e.object].name != object) continue;
+    std::vector<std::string> f, t;
+    for (int a : e.fromArms) f.push_back(scene.arms[a].name);
+    for (int a : e.toArms) t.push_back(scene.arms[a].name);
+    if ((from.empty() || f == from) && (to.empty() || t == to)) return true;
+  }
+  return false;
+}
+
+class Koga1992 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { pf_ = new Planned(plan("koga1992.yaml", configFor("pf"))); }
+  static void TearDownTestSuite() {
+    delete pf_;
+    pf_ = nullptr;
+  }
+  static Planned* pf_;
+};
+Planned* Koga1992::pf_ = nullptr;
+
+TEST_F(Koga1992, FindsThePapersSequence) {
+  expectValidPlan(*pf_);
+  const Scene& scene = pf_->geometry->scene();
+  EXPECT_EQ(pf_->result.sequence, indices(scene, {"OBJ_3", "OBJ_1", "OBJ_2"}));
+}
+
+TEST_F(Koga1992, RejectsTheOtherFiveSequencesAtSequencing) {
+  const Scene& scene = pf_->geometry->scene();
+  std::vector<int> order = {0, 1, 2};
+  int rejected = 0;
+  do {
+    const auto verdict = pf_->pipeline->sequencer().classify(order);
+    if (order == indices(scene, {"OBJ_3", "OBJ_1", "OBJ_2"})) {
+      EXPECT_FALSE(verdict.has_value());
+      continue;
+    }
+    ASSERT_TRUE(verdict.has_value());
+    ++rejected;
+    // Each is disqualified by an object-only query: an object cannot reach its goal past the
+    // objects already placed in the corridor.
+    EXPECT_EQ(verdict->stage, Stage::Sequencing) << pf_->pipeline->describeStep(verdict->object, verdict->atGoal);
+    EXPECT_NE(verdict->reason.find("proved infeasible"), std::string::npos) << verdict->reason;
+  } while (std::next_permutation(order.begin(), order.end()));
+  EXPECT_EQ(rejected, 5);
+}
+
+TEST_F(Koga1992, HandsObj3FromArm1ToArm2AndSwapsObj2) {
+  const Scene& scene = pf_->geometry->scene();
+  const Plan& plan = *pf_->result.plan;
+  EXPECT_TRUE(hasEvent(scene, plan, EventType::Handoff, "OBJ_3", {"ARM_1"}, {"ARM_2"}));
+  EXPECT_TRUE(hasEvent(scene, plan, EventType::Swap, "OBJ_2", {"ARM_1", "ARM_2"}, {"ARM_1", "ARM_2"}));
+  // OBJ_1 is carried by ARM_2 alone, start to goal.
+  EXPECT_TRUE(hasEvent(scene, plan, EventType::Grasp, "OBJ_1", {}, {"ARM_2"}));
+  EXPECT_FALSE(hasEvent(scene, plan, EventType::Handoff, "OBJ_1", {}, {}));
+  const auto& transfers = pf_->result.transfers;
+  ASSERT_EQ(transfers.size(), 3u);
+  EXPECT_EQ(transfers[0].handoffs, 1);
+  EXPECT_EQ(transfers[2].swaps, 1);
+}
+
+TEST_F(Koga1992, ReportsQueryCountsWithinTheMemoBound) {
+  const auto& stats = pf_->result.sequencing;
+  EXPECT_GE(stats.objectQueries, 3u);
+  EXPECT_LE(stats.objectQueries, 3u * 4u);  // n 2^(n-1)
+  EXPECT_GE(stats.sequencesConsidered, 1u);
+  EXPECT_LE(stats.sequencesConsidered, 6u);
+  EXPECT_EQ(stats.armStageAttempts, 3u);
+  EXPECT_LT(pf_->result.makespan, 1e4);
+  EXPECT_DOUBLE_EQ(pf_->result.plan->makespan, pf_->result.plan->frames.back().t);
+}
+
+TEST(Koga1992WithRrtConnect, StillFindsAValidPlan) {
+  const Planned p = plan("koga1992.yaml", configFor("RRTConnect"));
+  expectValidPlan(p);
+  EXPECT_EQ(p.result.sequence, indices(p.geometry->scene(), {"OBJ_3", "OBJ_1", "OBJ_2"}));
+}
+
+struct SceneCase {
+  std::string scene;
+  std::string planner;
+};
+
+class BundledScene : public ::testing::TestWithParam<SceneCase> {};
+
+TEST_P(BundledScene, PlansAndValidates) {
+  const Planned p = plan(GetParam().scene, configFor(GetParam().planner));
+  expectValidPlan(p);
+  const Scene& scene = p.geometry->scene();
+  const Plan& result = *p.result.plan;
+  if (GetParam().scene == "handoff.yaml") {
+    EXPECT_TRUE(hasEvent(scene, result, EventType::Handoff, "BLOCK", {"ARM_1"}, {"ARM_2"}));
+  }
+  if (GetParam().scene == "two_arm_carry.yaml") {
+    EXPECT_TRUE(hasEvent(scene, result, EventType::Grasp, "BEAM", {}, {"ARM_1", "ARM_2"}));
+  }
+  if (GetParam().scene == "three_arm_relay.yaml") {
+    EXPECT_TRUE(hasEvent(scene, result, EventType::Handoff, "BLOCK", {"ARM_1"}, {"ARM_2"}));
+    EXPECT_TRUE(hasEvent(scene, result, EventType::Handoff, "BLOCK", {"ARM_2"}, {"ARM_3"}));
+  }
+  if (GetParam().scene == "forced_order.yaml") {  // the deeper goal first, though listed second
+    EXPECT_EQ(p.result.sequence, indices(scene, {"SECOND", "FIRST"}));
+  }
+}
+
+std::vector<SceneCase> bundledCases() {
+  std::vector<SceneCase> cases;
+  for (const char* scene : {"one_arm.yaml", "handoff.yaml", "two_arm_carry.yaml", "three_arm_relay.yaml",
+                            "forced_order.yaml"})
+    for (const char* planner : {"pf", "RRTConnect"}) cases.push_back({scene, planner});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, BundledScene, ::testing::ValuesIn(bundledCases()),
+                         [](const ::testing::TestParamInfo<SceneCase>& tested) {
+                           std::string name = tested.param.scene.substr(0, tested.param.scene.find('.')) + "_" +
+                                              tested.param.planner;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+TEST(NoSolutionScene, ReportsWhyNoPlanExists) {
+  const Planned p = plan("no_solution.yaml", configFor("pf"));
+  EXPECT_EQ(p.result.outcome, PipelineResult::Outcome::NoPlan);
+  EXPECT_FALSE(p.result.plan.has_value());
+  ASSERT_EQ(p.result.rejections.size(), 1u);
+  const Rejection& r = p.result.rejections.front();
+  EXPECT_EQ(r.stage, Stage::Sequencing);
+  EXPECT_EQ(r.object, 0);
+  EXPECT_NE(r.reason.find("proved infeasible"), std::string::npos) << r.reason;
+}
+
+TEST(Determinism, SameSceneAndConfigGiveTheSamePlan) {
+  const Planned a = plan("handoff.yaml", configFor("pf"));
+  const Planned b = plan("handoff.yaml", configFor("pf"));
+  ASSERT_EQ(a.result.outcome, PipelineResult::Outcome::Planned);
+  ASSERT_EQ(b.result.outcome, PipelineResult::Outcome::Planned);
+  const Plan& pa = *a.result.plan;
+  const Plan& pb = *b.result.plan;
+  ASSERT_EQ(pa.frames.size(), pb.frames.size());
+  for (std::size_t i = 0; i < pa.frames.size(); ++i) {
+    ASSERT_EQ(pa.frames[i].t, pb.frames[i].t) << i;
+    ASSERT_EQ(pa.frames[i].arms, pb.frames[i].arms) << i;
+    for (std::size_t o = 0; o < pa.frames[i].objects.size(); ++o) {
+      ASSERT_EQ(pa.frames[i].objects[o].x, pb.frames[i].objects[o].x);
+      ASSERT_EQ(pa.frames[i].objects[o].theta, pb.frames[i].objects[o].theta);
+    }
+  }
+  EXPECT_EQ(pa.events.size(), pb.events.size());
+}
+
+}  // namespace
+}  // namespace mamp::sequencing
