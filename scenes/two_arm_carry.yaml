@@ -9,12 +9,12 @@ arms:
     base: [1, 1]
     links: [5, 4.5]
     link_width: 0.3
-    rest: [0, 2.95, 0]
+    rest: [1.5708, 2.95, 0]     # up the left wall, folded back
   - name: ARM_2
     base: [13, 1]
     links: [5, 4.5]
     link_width: 0.3
-    rest: [3.1416, -2.95, 0]
+    rest: [1.5708, -2.95, 0]    # up the right wall, folded back
 objects:
   - name: BEAM
     polygon: [[-2.2, -0.3], [2.2, -0.3], [2.2, 0.3], [-2.2, 0.3]]

@@ -3,6 +3,7 @@
 add_library(mamp_sequencing
   src/manipulation_path.cpp
   src/manipulation_sequencer.cpp
+  src/motion_parallelizer.cpp
   src/pipeline.cpp
   src/pipeline_config.cpp
   src/plan.cpp

@@ -28,7 +28,8 @@ class CheckCommand : public Command {
     // The same clearance the planner keeps, so that a goal passing here is a goal it can reach.
     const auto config = planning_.load(scene).planning;
     const SceneGeometry geometry(scene, planners::resolvedClearance(config, scene.workspace));
-    const CheckReport report = runPreliminaryChecks(geometry);
+    const CheckReport report =
+        runPreliminaryChecks(geometry, planners::resolvedCollisionStep(config, scene.workspace));
     for (const auto& r : report.results) {
       if (quiet_ && r.passed) continue;
       std::cout << (r.passed ? "  ok    " : "  FAIL  ") << r.subject << ": " << r.check;

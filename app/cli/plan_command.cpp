@@ -102,7 +102,8 @@ class PlanCommand : public Command {
  private:
   static void printCounts(const PipelineResult& result) {
     const auto& s = result.sequencing;
-    std::cout << "queries     " << s.sequencesConsidered << " sequences considered, " << s.objectQueries
+    std::cout << "queries     " << s.sequencesConsidered << (s.sequencesConsidered == 1 ? " sequence" : " sequences")
+              << " considered, " << s.objectQueries
               << " object queries planned, " << s.memoHits << " memo hits, " << s.armStageAttempts
               << " arm-stage attempts\n";
   }

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Console.h>
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
@@ -22,6 +23,7 @@ class PlannersCommand : public Command {
     app.add_flag("--names", namesOnly_, "Print the names only");
   }
   int run() override {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // BIT* warns about its own default name
     // Parameters are the same for any space; show them on a plain SE(2) space.
     auto space = std::make_shared<ob::SE2StateSpace>();
     ob::RealVectorBounds bounds(2);

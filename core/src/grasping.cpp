@@ -55,11 +55,19 @@ Pose2 heldObjectPose(const Arm& arm, const ArmConfig& q, const Vec2& graspPoint)
 
 std::optional<std::vector<ArmConfig>> graspConfiguration(const SceneGeometry& geometry, int object,
                                                          const Pose2& pose, const Grasp& grasp,
-                                                         const std::vector<ArmConfig>& arms) {
+                                                         const std::vector<ArmConfig>& arms,
+                                                         double reachMargin) {
   const Scene& scene = geometry.scene();
   std::vector<ArmConfig> configs;
   std::vector<ArmConfig> placed = arms;
   for (const auto& hold : grasp.holds) {
+    if (reachMargin > 0.0) {
+      const Arm& arm = scene.arms[hold.arm];
+      const double d =
+          (transformPoint(pose, scene.objects[object].grasps[hold.graspPoint]) - arm.base).norm();
+      if (d > arm.link1 + arm.link2 - reachMargin || d < std::abs(arm.link1 - arm.link2) + reachMargin)
+        return std::nullopt;
+    }
     auto q = holdConfiguration(scene, object, pose, hold);
     if (!q) return std::nullopt;
     configs.push_back(*q);
@@ -74,9 +82,9 @@ std::optional<std::vector<ArmConfig>> graspConfiguration(const SceneGeometry& ge
 }
 
 bool isGraspable(const SceneGeometry& geometry, int object, const Pose2& pose,
-                 const std::vector<ArmConfig>& arms) {
+                 const std::vector<ArmConfig>& arms, double reachMargin) {
   for (const Grasp& grasp : candidateGrasps(geometry.scene(), object))
-    if (graspConfiguration(geometry, object, pose, grasp, arms)) return true;
+    if (graspConfiguration(geometry, object, pose, grasp, arms, reachMargin)) return true;
   return false;
 }
 

@@ -23,8 +23,8 @@ enum class Placement { Initial, Goal };
 
 class Checker {
  public:
-  Checker(const SceneGeometry& geometry, CheckReport& report)
-      : geometry_(geometry), scene_(geometry.scene()), report_(report) {}
+  Checker(const SceneGeometry& geometry, CheckReport& report, double reachMargin)
+      : geometry_(geometry), scene_(geometry.scene()), report_(report), reachMargin_(reachMargin) {}
 
   void checkRest() {
     const auto rest = geometry_.restConfigs();
@@ -81,7 +81,7 @@ class Checker {
   /// whether reach or arm-arm collision is the obstacle.
   std::string graspFailure(int object, const Pose2& pose) const {
     const MovableObject& obj = scene_.objects[object];
-    if (isGraspable(geometry_, object, pose, geometry_.restConfigs())) return "";
+    if (isGraspable(geometry_, object, pose, geometry_.restConfigs(), reachMargin_)) return "";
     const int arms = static_cast<int>(scene_.arms.size());
     const int points = static_cast<int>(obj.grasps.size());
     std::vector<std::vector<bool>> reaches(arms, std::vector<bool>(points, false));
@@ -143,13 +143,14 @@ class Checker {
   const SceneGeometry& geometry_;
   const Scene& scene_;
   CheckReport& report_;
+  double reachMargin_;
 };
 
 }  // namespace
 
-CheckReport runPreliminaryChecks(const SceneGeometry& geometry) {
+CheckReport runPreliminaryChecks(const SceneGeometry& geometry, double reachMargin) {
   CheckReport report;
-  Checker checker(geometry, report);
+  Checker checker(geometry, report, reachMargin);
   if (!geometry.scene().arms.empty()) checker.checkRest();
   for (int i = 0; i < static_cast<int>(geometry.scene().objects.size()); ++i) {
     checker.checkObject(i, Placement::Initial);

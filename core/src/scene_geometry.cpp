@@ -38,9 +38,9 @@ int SceneGeometry::firstObstacleHit(int object, const Pose2& pose) const {
   return -1;
 }
 
-bool SceneGeometry::objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB) const {
+bool SceneGeometry::objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB, bool bothMoving) const {
   const CollisionShape& shapeA = clearanceShapes_[a];
-  const CollisionShape& shapeB = objectShapes_[b];
+  const CollisionShape& shapeB = bothMoving ? clearanceShapes_[b] : objectShapes_[b];
   const double reach = shapeA.boundingRadius() + shapeB.boundingRadius();
   if ((poseA.position() - poseB.position()).squaredNorm() > reach * reach) return false;
   return shapesCollide(shapeA, poseA, shapeB, poseB);
@@ -66,12 +66,12 @@ bool SceneGeometry::armsCollide(int a, const ArmConfig& qa, int b, const ArmConf
   const Arm& armB = scene_.arms[b];
   // Bases farther apart than both reaches plus the link widths can never meet.
   const double reach = armA.link1 + armA.link2 + armB.link1 + armB.link2 +
-                       0.5 * (armA.linkWidth + armB.linkWidth) + clearance_;
+                       0.5 * (armA.linkWidth + armB.linkWidth) + 2.0 * clearance_;
   if ((armA.base - armB.base).squaredNorm() > reach * reach) return false;
   auto linksA = linkCapsules(armA, qa);
   const auto linksB = linkCapsules(armB, qb);
   for (auto& la : linksA) {
-    la.radius += clearance_;  // links of the two arms stay `clearance` apart
+    la.radius += 2.0 * clearance_;  // both arms may be moving: they keep 2c
     for (const auto& lb : linksB)
       if (capsulesCollide(la, lb)) return true;
   }

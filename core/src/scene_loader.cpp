@@ -39,6 +39,9 @@ class SceneParser {
     const YAML::Node objects = reader_.require(root, "objects", "the scene");
     reader_.expectSequence(objects, "'objects'");
     if (objects.size() == 0) reader_.fail(objects, "'objects' is empty: a scene needs at least one movable object");
+    // Sequencing keys its memo by the set of objects at their goals, a 64-bit mask.
+    if (objects.size() > 63)
+      reader_.fail(objects, "'objects' lists " + std::to_string(objects.size()) + " objects; at most 63 are supported");
     for (const auto& node : objects)
       scene.objects.push_back(parseObject(node, scene.workspace, scene.arms.size()));
 

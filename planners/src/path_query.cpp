@@ -7,6 +7,9 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
+#include <ompl/util/Exception.h>
+
+#include "mamp/core/input_error.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
 
@@ -33,7 +36,14 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
   QueryOutcome outcome;
   outcome.plannerName = planner->getName();
   const auto begin = std::chrono::steady_clock::now();
-  planner->setup();
+  try {
+    planner->setup();
+  } catch (const ompl::Exception& e) {
+    // A planner that cannot work on this space (e.g. a workspace potential on an arm space) is a
+    // configuration error at the spec's place.
+    throw InputError(spec.where.file, spec.where.line, spec.where.column,
+                     "planner " + spec.describe() + " cannot plan on this space: " + e.what());
+  }
   // Some anytime planners (LBTRRT, SST) ignore the cost threshold: also stop on an exact solution.
   const ob::PlannerTerminationCondition ptc =
       anytime ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(options.timeLimit),

@@ -47,6 +47,27 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si) : ob::Planner(
 
 PotentialField::~PotentialField() = default;
 
+namespace {
+unsigned checkedCells(const char* what, unsigned cells, unsigned low, unsigned high) {
+  if (cells < low || cells > high)
+    throw ompl::Exception(std::string(what) + " must be from " + std::to_string(low) + " to " + std::to_string(high) +
+                          "; got " + std::to_string(cells));
+  return cells;
+}
+}  // namespace
+
+void PotentialField::setPositionCells(unsigned cells) {
+  resolution_.positionCells = checkedCells("position_cells", cells, 2, 4096);
+}
+void PotentialField::setThetaCells(unsigned cells) { resolution_.thetaCells = checkedCells("theta_cells", cells, 4, 4096); }
+void PotentialField::setJointCells(unsigned cells) { resolution_.jointCells = checkedCells("joint_cells", cells, 4, 4096); }
+void PotentialField::setBitmapCells(unsigned cells) { bitmapCells_ = checkedCells("bitmap_cells", cells, 8, 8192); }
+
+void PotentialField::setEpsilon(double epsilon) {
+  if (!(epsilon >= 0.0 && epsilon <= 1.0)) throw ompl::Exception("epsilon must be from 0 to 1");
+  epsilon_ = epsilon;
+}
+
 void PotentialField::setPotentialName(const std::string& name) {
   if (name != "auto" && name != "workspace_nf1" && name != "grid_nf1" && name != "distance")
     throw ompl::Exception("potential must be one of auto, workspace_nf1, grid_nf1, distance; got '" + name + "'");
@@ -158,9 +179,12 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
 
   ob::PlannerStatus status = kInfeasibleStatus;
   while (!open.empty()) {
-    if ((expanded_ & 63u) == 0 && ptc) {
-      status = ob::PlannerStatus::TIMEOUT;
-      break;
+    if ((expanded_ & 63u) == 0) {
+      validityChecks_ = validity.checks();  // keeps the progress property live
+      if (ptc) {
+        status = ob::PlannerStatus::TIMEOUT;
+        break;
+      }
     }
     const std::size_t cell = open.top().cell;
     open.pop();
@@ -185,7 +209,10 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
       ++motionChecks_;
       if (!si_->checkMotion(current, scratch.next)) continue;  // another parent may still reach n
       parentDirection_[n] = static_cast<std::uint8_t>(d + 1);
-      const double u = potential_->value(n, scratch.next);
+      double u = potential_->value(n, scratch.next);
+      // A potential may rule out a cell next to the goal cell (a wavefront only steps along one
+      // axis), yet the straight connection to the goal from it may be free: keep such cells.
+      if (!std::isfinite(u) && grid.adjacentOrSame(n, goalCell)) u = 0.0;
       if (std::isfinite(u)) open.push({u, order++, n});
     }
   }

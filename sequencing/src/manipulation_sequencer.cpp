@@ -117,7 +117,8 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
       for (std::size_t i = rejectionsBefore; i < rejections_.size(); ++i)
         rejectedBelow += rejections_[i].sequences;
       rejections_.push_back({after, object, atGoal, Stage::ArmPlanning,
-                             record(object, atGoal).arm->reason, perChoice - rejectedBelow});
+                             record(object, atGoal).arm->reason,
+                             perChoice - std::min(perChoice, rejectedBelow)});
     }
   }
   std::vector<Rejection> proof(rejections_.begin() + static_cast<std::ptrdiff_t>(firstRejection),

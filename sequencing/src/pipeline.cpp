@@ -91,7 +91,7 @@ PipelineResult ManipulationPipeline::run() {
   const Scene& scene = geometry_->scene();
 
   auto t0 = Clock::now();
-  result.checks = runPreliminaryChecks(*geometry_);
+  result.checks = runPreliminaryChecks(*geometry_, planners::resolvedCollisionStep(config_.planning, scene.workspace));
   times_.preliminaryChecks = secondsSince(t0);
   if (!result.checks.passed()) {
     result.outcome = PipelineResult::Outcome::CheckFailed;

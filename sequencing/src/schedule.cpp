@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "mamp/core/arm_kinematics.h"
 #include "mamp/core/grasping.h"
@@ -38,27 +40,72 @@ std::vector<ArmConfig> carryConfigs(const Scene& scene, const Motion& motion, st
 
 void Schedule::appendSequentially(const ObjectTransfer& transfer) {
   double t = makespan();
+  std::vector<GraspEvent> pending;  // grasps and switches wait for the carry they begin
   for (const auto& item : transfer.items) {
     if (item.motion) {
-      motions_.push_back({*item.motion, t});
+      const int id = newMotionId();
+      motions_.push_back({*item.motion, t, id});
       t += item.motion->duration();
+      for (auto& e : pending) events_.push_back({std::move(e), id, false});
+      pending.clear();
+    } else if (item.event && item.event->type == EventType::Release && !motions_.empty()) {
+      events_.push_back({*item.event, motions_.back().id, true});
     } else if (item.event) {
-      events_.push_back({*item.event, t});
+      pending.push_back(*item.event);
     }
   }
+}
+
+void Schedule::retimeSequentially() {
+  double t = 0.0;
+  for (auto& m : motions_) {
+    m.start = t;
+    t = m.end();
+  }
+}
+
+const ScheduledMotion& Schedule::motionById(int id) const {
+  for (const auto& m : motions_)
+    if (m.id == id) return m;
+  throw std::logic_error("schedule: no motion with id " + std::to_string(id));
+}
+
+double Schedule::eventTime(const ScheduledEvent& event) const {
+  const ScheduledMotion& m = motionById(event.motionId);
+  return event.atEnd ? m.end() : m.start;
 }
 
 double Schedule::makespan() const {
   double end = 0.0;
   for (const auto& m : motions_) end = std::max(end, m.end());
-  for (const auto& e : events_) end = std::max(end, e.t);
   return end;
 }
 
-ArmConfig Schedule::armAt(int arm, double t) const {
-  const ScheduledMotion* latest = nullptr;
-  for (const auto& m : motions_)
-    if (m.start <= t && m.motion.movesArm(arm) && (!latest || m.start >= latest->start)) latest = &m;
+WorldState Schedule::stateAt(double t) const { return ScheduleTimeline(*this).stateAt(t); }
+
+ScheduleTimeline::ScheduleTimeline(const Schedule& schedule)
+    : scene_(&schedule.scene()),
+      armMotions_(schedule.scene().arms.size()),
+      objectCarries_(schedule.scene().objects.size()) {
+  for (const auto& m : schedule.motions()) {
+    for (int arm : m.motion.arms) armMotions_[arm].push_back(&m);
+    if (m.motion.kind == Motion::Kind::Carry) objectCarries_[m.motion.object].push_back(&m);
+  }
+  const auto byStart = [](const ScheduledMotion* a, const ScheduledMotion* b) { return a->start < b->start; };
+  for (auto& list : armMotions_) std::stable_sort(list.begin(), list.end(), byStart);
+  for (auto& list : objectCarries_) std::stable_sort(list.begin(), list.end(), byStart);
+  for (const auto& e : schedule.events()) events_.emplace_back(schedule.eventTime(e), &e.event);
+  std::stable_sort(events_.begin(), events_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+}
+
+const ScheduledMotion* ScheduleTimeline::latestStarted(const std::vector<const ScheduledMotion*>& motions, double t) {
+  const auto it = std::upper_bound(motions.begin(), motions.end(), t,
+                                   [](double value, const ScheduledMotion* m) { return value < m->start; });
+  return it == motions.begin() ? nullptr : *std::prev(it);
+}
+
+ArmConfig ScheduleTimeline::armAt(int arm, double t) const {
+  const ScheduledMotion* latest = latestStarted(armMotions_[arm], t);
   if (!latest) return scene_->arms[arm].rest;
   const Motion& motion = latest->motion;
   const std::size_t k = static_cast<std::size_t>(
@@ -69,12 +116,8 @@ ArmConfig Schedule::armAt(int arm, double t) const {
   return interpolate(motion.configs[w][k], motion.configs[w + 1][k], f);
 }
 
-Pose2 Schedule::objectAt(int object, double t) const {
-  const ScheduledMotion* latest = nullptr;
-  for (const auto& m : motions_)
-    if (m.start <= t && m.motion.kind == Motion::Kind::Carry && m.motion.object == object &&
-        (!latest || m.start >= latest->start))
-      latest = &m;
+Pose2 ScheduleTimeline::objectAt(int object, double t) const {
+  const ScheduledMotion* latest = latestStarted(objectCarries_[object], t);
   if (!latest) return scene_->objects[object].initial;
   const Motion& motion = latest->motion;
   const auto [w, f] = locate(motion, t - latest->start);
@@ -82,26 +125,34 @@ Pose2 Schedule::objectAt(int object, double t) const {
   return interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
 }
 
-WorldState Schedule::stateAt(double t) const {
+bool ScheduleTimeline::armMovesAt(int arm, double t) const {
+  const ScheduledMotion* latest = latestStarted(armMotions_[arm], t);
+  return latest && t <= latest->end();
+}
+
+bool ScheduleTimeline::objectMovesAt(int object, double t) const {
+  const ScheduledMotion* latest = latestStarted(objectCarries_[object], t);
+  return latest && t <= latest->end();
+}
+
+WorldState ScheduleTimeline::stateAt(double t) const {
   WorldState state;
   for (int a = 0; a < static_cast<int>(scene_->arms.size()); ++a) state.arms.push_back(armAt(a, t));
   for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o) state.objects.push_back(objectAt(o, t));
   state.holding.assign(scene_->arms.size(), std::nullopt);
-  std::vector<const ScheduledEvent*> ordered;
-  for (const auto& e : events_) ordered.push_back(&e);
-  std::stable_sort(ordered.begin(), ordered.end(), [](const auto* a, const auto* b) { return a->t < b->t; });
-  for (const auto* e : ordered) {
-    if (e->t > t) break;
-    if (e->t < t)
-      for (int arm : e->event.fromArms) state.holding[arm].reset();
-    for (const auto& [arm, hold] : e->event.holdsTaken) state.holding[arm] = hold;
+  for (const auto& [when, e] : events_) {
+    if (when > t) break;
+    if (when < t)
+      for (int arm : e->fromArms) state.holding[arm].reset();
+    for (const auto& [arm, hold] : e->holdsTaken) state.holding[arm] = hold;
   }
   return state;
 }
 
 std::vector<PlanEvent> Schedule::planEvents() const {
   std::vector<PlanEvent> out;
-  for (const auto& e : events_) out.push_back({e.t, e.event.type, e.event.object, e.event.fromArms, e.event.toArms});
+  for (const auto& e : events_)
+    out.push_back({eventTime(e), e.event.type, e.event.object, e.event.fromArms, e.event.toArms});
   std::stable_sort(out.begin(), out.end(), [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
   return out;
 }
@@ -123,7 +174,7 @@ namespace {
 
 PlanFrame toFrame(double t, const WorldState& state) { return {t, state.arms, state.objects, state.holding}; }
 
-void fillBetween(const Scene& scene, const Schedule& schedule, double maxStep, double ta, const WorldState& a,
+void fillBetween(const Scene& scene, const ScheduleTimeline& schedule, double maxStep, double ta, const WorldState& a,
                  double tb, const WorldState& b, int depth, std::vector<PlanFrame>& frames) {
   if (depth > 40 || tb - ta < 1e-9 || largestDisplacement(scene, a, b) <= maxStep) return;
   const double tm = 0.5 * (ta + tb);
@@ -139,18 +190,19 @@ std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule
   std::vector<double> breaks{0.0, schedule.makespan()};
   for (const auto& m : schedule.motions())
     for (double tau : m.motion.times) breaks.push_back(m.start + tau);
-  for (const auto& e : schedule.events()) breaks.push_back(e.t);
+  for (const auto& e : schedule.events()) breaks.push_back(schedule.eventTime(e));
   std::sort(breaks.begin(), breaks.end());
   std::vector<double> times;
   for (double t : breaks)
     if (times.empty() || t - times.back() > 1e-9) times.push_back(t);
 
+  const ScheduleTimeline timeline(schedule);
   std::vector<PlanFrame> frames;
-  WorldState previous = schedule.stateAt(times.front());
+  WorldState previous = timeline.stateAt(times.front());
   frames.push_back(toFrame(times.front(), previous));
   for (std::size_t i = 1; i < times.size(); ++i) {
-    const WorldState next = schedule.stateAt(times[i]);
-    fillBetween(scene, schedule, maxStep, times[i - 1], previous, times[i], next, 0, frames);
+    const WorldState next = timeline.stateAt(times[i]);
+    fillBetween(scene, timeline, maxStep, times[i - 1], previous, times[i], next, 0, frames);
     frames.push_back(toFrame(times[i], next));
     previous = next;
   }

@@ -112,9 +112,13 @@ class TransferPlanner::Builder {
     const auto geometry = owner_.geometry_;
     const int object = object_;
     const auto rest = rest_;
+    // The path's graspability asks for a grasp one collision step inside an arm's reach: between
+    // two checked states the object moves at most that step, so a grasp valid at one is still
+    // reachable at the next, and the path never jumps a gap between two arms' reaches.
+    const double margin = owner_.step_;
     auto si = makeObjectSpaceInformation(geometry, object, world_, {owner_.config_.planning.collisionStep},
-                                         {[geometry, object, rest](const Pose2& pose) {
-                                           return isGraspable(*geometry, object, pose, rest);
+                                         {[geometry, object, rest, margin](const Pose2& pose) {
+                                           return isGraspable(*geometry, object, pose, rest, margin);
                                          }});
     ob::ScopedState<> start(si), goal(si);
     setPose(start.get(), scene_.objects[object_].initial);

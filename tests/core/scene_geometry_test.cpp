@@ -37,6 +37,8 @@ TEST(SceneGeometry, PlacementsKeepTheClearanceFromObstaclesObjectsAndWalls) {
   // Two objects: the moving one keeps the clearance from the one held still.
   EXPECT_FALSE(exact.objectsCollide(0, {2, 5, 0}, 0, {3.05, 5, 0}));
   EXPECT_TRUE(spaced.objectsCollide(0, {2, 5, 0}, 0, {3.05, 5, 0}));
+  EXPECT_FALSE(spaced.objectsCollide(0, {2, 5, 0}, 0, {3.15, 5, 0}));
+  EXPECT_TRUE(spaced.objectsCollide(0, {2, 5, 0}, 0, {3.15, 5, 0}, /*bothMoving=*/true));
   // The grown outline contains every point within the clearance of the object.
   const Polygon grown = spaced.clearanceShape(0).polygon();
   for (const Vec2& probe : {Vec2(0.59, 0.0), Vec2(0.0, -0.59), Vec2(0.57, 0.57)})
@@ -46,7 +48,8 @@ TEST(SceneGeometry, PlacementsKeepTheClearanceFromObstaclesObjectsAndWalls) {
 
 TEST(SceneGeometry, ArmLinksKeepTheClearanceFromEachOther) {
   // A hangs down from (1, 9) to (1, 5); B stands up from (1, 1). With B's second link 0.25 short,
-  // the wrists' capsules (radius 0.1) are 0.05 apart: clear exactly, too close for 0.1.
+  // the wrists' capsules (radius 0.1) are 0.05 apart: clear exactly, too close for clearance 0.1
+  // (arms keep twice the clearance, as both may move), clear for 0.02.
   Scene scene = clearanceScene();
   scene.arms[1].link2 = 1.75;
   const ArmConfig down{-kPi / 2, 0, 0};
@@ -55,7 +58,8 @@ TEST(SceneGeometry, ArmLinksKeepTheClearanceFromEachOther) {
   const SceneGeometry spaced(scene, 0.1);
   EXPECT_TRUE(spaced.armsCollide(0, down, 1, up));
   EXPECT_TRUE(spaced.armsCollide(1, up, 0, down));
-  EXPECT_FALSE(SceneGeometry(scene, 0.04).armsCollide(0, down, 1, up));
+  EXPECT_TRUE(SceneGeometry(scene, 0.03).armsCollide(0, down, 1, up));  // 2 x 0.03 > 0.05
+  EXPECT_FALSE(SceneGeometry(scene, 0.02).armsCollide(0, down, 1, up));
 }
 
 TEST(SceneGeometry, DefaultClearanceIsHalfTheDefaultCollisionStep) {

@@ -79,7 +79,7 @@ class Koga1992 : public ::testing::Test {
 Planned* Koga1992::pf_ = nullptr;
 
 TEST_F(Koga1992, FindsThePapersSequence) {
-  expectValidPlan(*pf_);
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(*pf_));
   const Scene& scene = pf_->geometry->scene();
   EXPECT_EQ(pf_->result.sequence, indices(scene, {"OBJ_3", "OBJ_1", "OBJ_2"}));
 }
@@ -105,6 +105,7 @@ TEST_F(Koga1992, RejectsTheOtherFiveSequencesAtSequencing) {
 }
 
 TEST_F(Koga1992, HandsObj3FromArm1ToArm2AndSwapsObj2) {
+  ASSERT_TRUE(pf_->result.plan.has_value());
   const Scene& scene = pf_->geometry->scene();
   const Plan& plan = *pf_->result.plan;
   EXPECT_TRUE(hasEvent(scene, plan, EventType::Handoff, "OBJ_3", {"ARM_1"}, {"ARM_2"}));
@@ -119,6 +120,7 @@ TEST_F(Koga1992, HandsObj3FromArm1ToArm2AndSwapsObj2) {
 }
 
 TEST_F(Koga1992, ReportsQueryCountsWithinTheMemoBound) {
+  ASSERT_TRUE(pf_->result.plan.has_value());
   const auto& stats = pf_->result.sequencing;
   EXPECT_GE(stats.objectQueries, 3u);
   EXPECT_LE(stats.objectQueries, 3u * 4u);  // n 2^(n-1)
@@ -131,7 +133,7 @@ TEST_F(Koga1992, ReportsQueryCountsWithinTheMemoBound) {
 
 TEST(Koga1992WithRrtConnect, StillFindsAValidPlan) {
   const Planned p = plan("koga1992.yaml", configFor("RRTConnect"));
-  expectValidPlan(p);
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(p));
   EXPECT_EQ(p.result.sequence, indices(p.geometry->scene(), {"OBJ_3", "OBJ_1", "OBJ_2"}));
 }
 
@@ -144,7 +146,7 @@ class BundledScene : public ::testing::TestWithParam<SceneCase> {};
 
 TEST_P(BundledScene, PlansAndValidates) {
   const Planned p = plan(GetParam().scene, configFor(GetParam().planner));
-  expectValidPlan(p);
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(p));
   const Scene& scene = p.geometry->scene();
   const Plan& result = *p.result.plan;
   if (GetParam().scene == "handoff.yaml") {

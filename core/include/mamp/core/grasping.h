@@ -51,12 +51,15 @@ Pose2 heldObjectPose(const Arm& arm, const ArmConfig& q, const Vec2& graspPoint)
 /// The arm configurations (in hold order) realising `grasp` with the object at `pose`, when every
 /// arm reaches and no arm collides with another: neither the holding arms with each other nor
 /// with the other arms, which stay at their configurations in `arms` (one per scene arm).
+/// With `reachMargin` > 0, every grasp point must also lie that far inside its arm's reach
+/// (annulus), so that the grasp stays reachable while the object moves that much.
 std::optional<std::vector<ArmConfig>> graspConfiguration(const SceneGeometry& geometry, int object,
                                                          const Pose2& pose, const Grasp& grasp,
-                                                         const std::vector<ArmConfig>& arms);
+                                                         const std::vector<ArmConfig>& arms,
+                                                         double reachMargin = 0.0);
 
 /// True when some candidate grasp is realisable (see graspConfiguration).
 bool isGraspable(const SceneGeometry& geometry, int object, const Pose2& pose,
-                 const std::vector<ArmConfig>& arms);
+                 const std::vector<ArmConfig>& arms, double reachMargin = 0.0);
 
 }  // namespace mamp

@@ -25,6 +25,8 @@ struct CheckReport {
   std::vector<CheckResult> failures() const;
 };
 
-CheckReport runPreliminaryChecks(const SceneGeometry& geometry);
+/// `reachMargin`: grasp points must lie this far inside an arm's reach, as the arm planning
+/// stage asks of every pose of an object's path (transfer_planner.h); pass the collision step.
+CheckReport runPreliminaryChecks(const SceneGeometry& geometry, double reachMargin = 0.0);
 
 }  // namespace mamp

@@ -42,11 +42,14 @@ class PotentialField : public ompl::base::Planner {
   void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  void setPositionCells(unsigned cells) { resolution_.positionCells = cells; }
+  /// Cells per real-vector dimension (SE(2)'s x and y included), 2 to 4096.
+  void setPositionCells(unsigned cells);
   unsigned getPositionCells() const { return resolution_.positionCells; }
-  void setThetaCells(unsigned cells) { resolution_.thetaCells = cells; }
+  /// Cells of an SE(2) space's angle, 4 to 4096.
+  void setThetaCells(unsigned cells);
   unsigned getThetaCells() const { return resolution_.thetaCells; }
-  void setJointCells(unsigned cells) { resolution_.jointCells = cells; }
+  /// Cells of every other SO(2) (arm joints), 4 to 4096.
+  void setJointCells(unsigned cells);
   unsigned getJointCells() const { return resolution_.jointCells; }
   /// auto | workspace_nf1 | grid_nf1 | distance (see docs/planners.md).
   void setPotentialName(const std::string& name);
@@ -54,10 +57,10 @@ class PotentialField : public ompl::base::Planner {
   /// sum | min_eps_max: how the workspace potential combines its control points.
   void setArbitration(const std::string& arbitration);
   std::string getArbitration() const { return arbitration_; }
-  void setEpsilon(double epsilon) { epsilon_ = epsilon; }
+  void setEpsilon(double epsilon);
   double getEpsilon() const { return epsilon_; }
   /// Cells along the workspace's longer side of the workspace potential's bitmap.
-  void setBitmapCells(unsigned cells) { bitmapCells_ = cells; }
+  void setBitmapCells(unsigned cells);
   unsigned getBitmapCells() const { return bitmapCells_; }
   /// Try the straight motion from start to goal before building any potential.
   void setDirectConnection(bool tryIt) { directConnection_ = tryIt; }

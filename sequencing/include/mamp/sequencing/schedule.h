@@ -15,12 +15,16 @@ namespace mamp::sequencing {
 struct ScheduledMotion {
   Motion motion;
   double start = 0.0;
+  int id = -1;  // stable across edits of the motion list; events refer to it
   double end() const { return start + motion.duration(); }
 };
 
+/// A grasp event rides on a motion: grasps and switches at the start of the carry they begin,
+/// releases at the end of the carry they end, so moving a motion in time moves its events too.
 struct ScheduledEvent {
   GraspEvent event;
-  double t = 0.0;
+  int motionId = -1;
+  bool atEnd = false;
 };
 
 /// Everything at one instant.
@@ -36,27 +40,56 @@ class Schedule {
 
   /// Appends an object's items after everything already scheduled.
   void appendSequentially(const ObjectTransfer& transfer);
+  /// Restarts every motion as soon as the one before it in the list has ended.
+  void retimeSequentially();
 
   std::vector<ScheduledMotion>& motions() { return motions_; }
   const std::vector<ScheduledMotion>& motions() const { return motions_; }
-  std::vector<ScheduledEvent>& events() { return events_; }
   const std::vector<ScheduledEvent>& events() const { return events_; }
+  const ScheduledMotion& motionById(int id) const;
+  double eventTime(const ScheduledEvent& event) const;
   double makespan() const;
+  /// A fresh id for a motion added by an edit.
+  int newMotionId() { return nextId_++; }
 
-  /// Every arm's configuration, every object's pose and what each arm holds at time t. An arm
-  /// holds from its grasp event to its release event, both instants included.
+  /// Every arm's configuration, every object's pose and what each arm holds at time t (builds a
+  /// ScheduleTimeline: for many queries build one yourself).
   WorldState stateAt(double t) const;
 
   /// The events in the plan file's form, sorted by time.
   std::vector<PlanEvent> planEvents() const;
 
- private:
-  ArmConfig armAt(int arm, double t) const;
-  Pose2 objectAt(int object, double t) const;
+  const Scene& scene() const { return *scene_; }
 
+ private:
   const Scene* scene_;
   std::vector<ScheduledMotion> motions_;
   std::vector<ScheduledEvent> events_;
+  int nextId_ = 0;
+};
+
+/// A schedule indexed for fast "state at time t" queries: motions per arm and carries per object
+/// sorted by start, events by time. Valid while the schedule is not edited.
+class ScheduleTimeline {
+ public:
+  explicit ScheduleTimeline(const Schedule& schedule);
+
+  /// An arm holds from its grasp event to its release event, both instants included.
+  WorldState stateAt(double t) const;
+  ArmConfig armAt(int arm, double t) const;
+  Pose2 objectAt(int object, double t) const;
+  /// True when some motion moves `arm` at time t (its ends included).
+  bool armMovesAt(int arm, double t) const;
+  /// True when some carry moves `object` at time t.
+  bool objectMovesAt(int object, double t) const;
+
+ private:
+  static const ScheduledMotion* latestStarted(const std::vector<const ScheduledMotion*>& motions, double t);
+
+  const Scene* scene_;
+  std::vector<std::vector<const ScheduledMotion*>> armMotions_;
+  std::vector<std::vector<const ScheduledMotion*>> objectCarries_;
+  std::vector<std::pair<double, const GraspEvent*>> events_;
 };
 
 /// Samples the schedule into plan frames so that no point of any arm link or object moves more
