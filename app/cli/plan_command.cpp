@@ -82,7 +82,16 @@ class PlanCommand : public Command {
     std::cout << "seconds     checks " << t.preliminaryChecks << ", sequencing " << t.sequencing << ", arm planning "
               << t.armPlanning << ", parallelization " << t.parallelization << ", frames " << t.frames << ", total "
               << t.total << "\n";
-    std::cout << "makespan    " << plan.makespan << " s (sequential " << result.sequentialMakespan << " s), "
+    if (result.parallelization) {
+      const auto& p = *result.parallelization;
+      std::cout << "parallel    " << p.strategy << " overlap; " << p.mergedReturns << " returns to rest dropped, "
+                << p.waits << " arms wait in place, " << p.simulations << " schedules simulated\n";
+      for (const auto& o : p.overlaps)
+        std::cout << "  overlap   " << o.second << " starts " << o.overlap << " s before " << o.first << " ends ("
+                  << o.firstDuration << " s)\n";
+    }
+    std::cout << "makespan    " << plan.makespan << " s, sequential " << result.sequentialMakespan << " s, ratio "
+              << std::setprecision(3) << plan.makespan / result.sequentialMakespan << std::setprecision(2) << ", "
               << plan.frames.size() << " frames\n";
 
     const ValidationReport report = validatePlan(scene, plan);

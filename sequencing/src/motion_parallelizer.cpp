@@ -35,9 +35,30 @@ MotionParallelizer::MotionParallelizer(SceneGeometryPtr geometry, PipelineConfig
 Schedule MotionParallelizer::parallelize(Schedule schedule, ParallelizationReport& report) const {
   report.sequentialMakespan = schedule.makespan();
   dropReturnsToRest(schedule, report);
-  overlapPaths(schedule, report);
-  report.parallelMakespan = schedule.makespan();
-  return schedule;
+  const std::string& strategy = config_.parallelizer;
+  std::optional<Schedule> best;
+  if (strategy == "backward" || strategy == "best") {
+    ParallelizationReport backward = report;
+    Schedule candidate = schedule;
+    overlapBackward(candidate, backward);
+    report = backward;
+    report.strategy = "backward";
+    best = std::move(candidate);
+  }
+  if (strategy == "forward" || strategy == "best") {
+    ParallelizationReport forward = report;
+    forward.overlaps.clear();
+    Schedule candidate = schedule;
+    overlapForward(candidate, forward);
+    if (!best || candidate.makespan() < best->makespan() - 1e-9) {
+      forward.simulations = report.simulations + forward.simulations - (best ? report.simulations : 0);
+      report = forward;
+      report.strategy = "forward";
+      best = std::move(candidate);
+    }
+  }
+  report.parallelMakespan = best->makespan();
+  return std::move(*best);
 }
 
 bool MotionParallelizer::respectsOrder(const Schedule& schedule) {
@@ -202,7 +223,7 @@ std::string MotionParallelizer::describe(const Schedule& schedule, const Task& t
   return text + ")";
 }
 
-void MotionParallelizer::overlapPaths(Schedule& schedule, ParallelizationReport& report) const {
+void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationReport& report) const {
   const std::vector<Task> paths = tasks(schedule);
   for (std::size_t k = paths.size(); k-- > 1;) {
     const Task& first = paths[k - 1];
@@ -218,6 +239,10 @@ void MotionParallelizer::overlapPaths(Schedule& schedule, ParallelizationReport&
     }
     const double current = motions[second.begin].start - firstStart;
     offsets.push_back(current);
+    // The discretised first path: its waypoints, and a regular grid so that long, straight
+    // (shortcut) transits are not a single step.
+    constexpr int kGrid = 64;
+    for (int g = 1; g < kGrid; ++g) offsets.push_back(current * g / kGrid);
     std::sort(offsets.begin(), offsets.end());
     offsets.erase(std::unique(offsets.begin(), offsets.end(), [](double a, double b) { return b - a < 1e-9; }),
                   offsets.end());
@@ -247,6 +272,72 @@ void MotionParallelizer::overlapPaths(Schedule& schedule, ParallelizationReport&
                                std::max(0.0, (firstEnd - firstStart) - offset)});
   }
   std::reverse(report.overlaps.begin(), report.overlaps.end());
+}
+
+void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationReport& report) const {
+  const std::vector<Task> paths = tasks(schedule);
+  auto& motions = schedule.motions();
+  const std::size_t objectCount = geometry_->scene().objects.size();
+  for (std::size_t k = 1; k < paths.size(); ++k) {
+    const Task& task = paths[k];
+    const double current = motions[task.begin].start;
+    double duration = 0.0;
+    for (std::size_t i = task.begin; i < task.end; ++i) duration = std::max(duration, motions[i].end() - current);
+    // Not before the path before it starts, nor before its arms are free and its objects put down.
+    double earliest = motions[paths[k - 1].begin].start;
+    std::vector<double> carriedUntil(objectCount, 0.0);
+    std::vector<int> carried;
+    for (std::size_t i = task.begin; i < task.end; ++i)
+      if (motions[i].motion.kind == Motion::Kind::Carry) carried.push_back(motions[i].motion.object);
+    for (std::size_t i = 0; i < task.begin; ++i) {
+      const Motion& m = motions[i].motion;
+      if (sharesArm(m.arms, task.arms)) earliest = std::max(earliest, motions[i].end());
+      if (m.kind == Motion::Kind::Carry && std::find(carried.begin(), carried.end(), m.object) != carried.end())
+        earliest = std::max(earliest, motions[i].end());
+    }
+    if (earliest >= current - 1e-9) continue;  // already as early as its arms and objects allow
+    std::vector<double> starts;
+    constexpr int kGrid = 64;
+    for (int g = 0; g <= kGrid; ++g) starts.push_back(earliest + (current - earliest) * g / kGrid);
+    for (std::size_t i = 0; i < task.begin; ++i)
+      for (double tau : motions[i].motion.times)
+        if (motions[i].start + tau > earliest && motions[i].start + tau < current) starts.push_back(motions[i].start + tau);
+    std::sort(starts.begin(), starts.end());
+
+    // While this path is placed, later ones wait until everything placed has ended (where the
+    // sequential plan would run them: always collision-free, the arms parked as there).
+    const auto placeAt = [&](Schedule& target, double start) {
+      auto& cm = target.motions();
+      double end = 0.0;
+      for (std::size_t i = 0; i < task.end; ++i) {
+        if (i >= task.begin) cm[i].start += start - current;
+        end = std::max(end, cm[i].end());
+      }
+      if (task.end < cm.size()) {
+        const double tail = end - cm[task.end].start;
+        for (std::size_t i = task.end; i < cm.size(); ++i) cm[i].start += tail;
+      }
+    };
+    const auto works = [&](double start) {
+      ++report.simulations;
+      Schedule candidate = schedule;
+      placeAt(candidate, start);
+      return respectsOrder(candidate) && collisionFree(candidate, start, start + duration);
+    };
+    std::size_t low = 0, high = starts.size() - 1;  // starting where it is always works
+    while (low < high) {
+      const std::size_t mid = (low + high) / 2;
+      if (works(starts[mid])) high = mid;
+      else low = mid + 1;
+    }
+    const double start = starts[high];
+    placeAt(schedule, start);
+    const Task& before = paths[k - 1];
+    double beforeEnd = 0.0;
+    for (std::size_t i = before.begin; i < before.end; ++i) beforeEnd = std::max(beforeEnd, motions[i].end());
+    report.overlaps.push_back({describe(schedule, before), describe(schedule, task),
+                               beforeEnd - motions[before.begin].start, std::max(0.0, beforeEnd - start)});
+  }
 }
 
 }  // namespace mamp::sequencing

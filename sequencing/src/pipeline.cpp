@@ -119,6 +119,14 @@ PipelineResult ManipulationPipeline::run() {
   }
   result.sequentialMakespan = schedule.makespan();
 
+  if (config_.parallelize) {
+    t0 = Clock::now();
+    ParallelizationReport report;
+    schedule = MotionParallelizer(geometry_, config_).parallelize(std::move(schedule), report);
+    result.parallelization = report;
+    times_.parallelization = secondsSince(t0);
+  }
+
   t0 = Clock::now();
   const double maxStep = resolvedMaxStep(config_, scene.workspace);
   Plan plan;
@@ -139,6 +147,7 @@ PipelineResult ManipulationPipeline::run() {
                 {"memo_hits", stats.memoHits},
                 {"arm_stage_attempts", stats.armStageAttempts},
                 {"sequential_makespan", result.sequentialMakespan},
+                {"makespan_ratio", result.sequentialMakespan > 0 ? result.makespan / result.sequentialMakespan : 1.0},
                 {"seconds", {{"preliminary_checks", times_.preliminaryChecks},
                              {"sequencing", times_.sequencing},
                              {"arm_planning", times_.armPlanning},
@@ -148,6 +157,18 @@ PipelineResult ManipulationPipeline::run() {
                 {"object_planner", config_.planning.objectPlanner.describe()},
                 {"arm_planner", config_.planning.armPlanner.describe()},
                 {"seed", config_.planning.seed}};
+  if (result.parallelization) {
+    const auto& p = *result.parallelization;
+    nlohmann::json overlaps = nlohmann::json::array();
+    for (const auto& o : p.overlaps)
+      overlaps.push_back({{"first", o.first}, {"second", o.second}, {"first_duration", o.firstDuration},
+                          {"overlap", o.overlap}});
+    plan.stats["parallelization"] = {{"strategy", p.strategy},
+                                     {"merged_returns", p.mergedReturns},
+                                     {"waits", p.waits},
+                                     {"simulations", p.simulations},
+                                     {"overlaps", overlaps}};
+  }
   result.plan = std::move(plan);
   result.outcome = PipelineResult::Outcome::Planned;
   return result;

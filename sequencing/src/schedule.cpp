@@ -140,9 +140,12 @@ WorldState ScheduleTimeline::stateAt(double t) const {
   for (int a = 0; a < static_cast<int>(scene_->arms.size()); ++a) state.arms.push_back(armAt(a, t));
   for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o) state.objects.push_back(objectAt(o, t));
   state.holding.assign(scene_->arms.size(), std::nullopt);
+  // Event and frame times come from different sums of the same durations: compare them with a
+  // little slack, so that a grasp holds at its own instant and a release only after it.
+  constexpr double kSlack = 1e-9;
   for (const auto& [when, e] : events_) {
-    if (when > t) break;
-    if (when < t)
+    if (when > t + kSlack) break;
+    if (when < t - kSlack)
       for (int arm : e->fromArms) state.holding[arm].reset();
     for (const auto& [arm, hold] : e->holdsTaken) state.holding[arm] = hold;
   }

@@ -63,6 +63,20 @@ TEST(CliPlan, ExitsTwoOnABadConfiguration) {
   EXPECT_EQ(runMamp("plan " + scene("one_arm.yaml") + " --time-limit -3").exitCode, 2);
 }
 
+TEST(CliPlan, NoParallelizeGivesTheSequentialPlan) {
+  const std::string dir = temporaryDirectory();
+  const auto sequential = runMamp("plan " + scene("handoff.yaml") + " --no-parallelize -o " + dir + "/s.json");
+  ASSERT_EQ(sequential.exitCode, 0) << sequential.output;
+  const auto parallel = runMamp("plan " + scene("handoff.yaml") + " -o " + dir + "/p.json");
+  ASSERT_EQ(parallel.exitCode, 0) << parallel.output;
+  const auto s = readJson(dir + "/s.json"), p = readJson(dir + "/p.json");
+  EXPECT_DOUBLE_EQ(s["makespan"].get<double>(), s["stats"]["sequential_makespan"].get<double>());
+  EXPECT_LT(p["makespan"].get<double>(), s["makespan"].get<double>());
+  EXPECT_NE(parallel.output.find("overlap"), std::string::npos) << parallel.output;
+  EXPECT_EQ(runMamp("validate " + scene("handoff.yaml") + " " + dir + "/s.json").exitCode, 0);
+  EXPECT_EQ(runMamp("validate " + scene("handoff.yaml") + " " + dir + "/p.json").exitCode, 0);
+}
+
 TEST(CliPlan, RepeatsExactlyForTheSameSeedInSeparateProcesses) {
   const std::string dir = temporaryDirectory();
   const std::string args = "plan " + scene("koga1992.yaml") + " --config " + sourcePath("configs/rrtconnect.yaml");

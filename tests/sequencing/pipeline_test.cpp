@@ -167,7 +167,7 @@ TEST_P(BundledScene, PlansAndValidates) {
 std::vector<SceneCase> bundledCases() {
   std::vector<SceneCase> cases;
   for (const char* scene : {"one_arm.yaml", "handoff.yaml", "two_arm_carry.yaml", "three_arm_relay.yaml",
-                            "forced_order.yaml"})
+                            "forced_order.yaml", "parallel_arms.yaml", "shared_middle.yaml"})
     for (const char* planner : {"pf", "RRTConnect"}) cases.push_back({scene, planner});
   return cases;
 }

@@ -13,6 +13,7 @@
 // states too, not only at the discretised configurations; the pipeline then validates it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct ParallelizationReport {
   int mergedReturns = 0;  // returns to rest dropped between consecutive paths of one arm
   int waits = 0;          // arms waiting where they are instead of returning to rest
   int simulations = 0;    // candidate schedules simulated
+  std::string strategy;   // which overlap strategy gave the schedule: backward or forward
   std::vector<OverlapRecord> overlaps;
 
   double ratio() const { return sequentialMakespan > 0.0 ? parallelMakespan / sequentialMakespan : 1.0; }
@@ -62,7 +64,12 @@ class MotionParallelizer {
   };
 
   void dropReturnsToRest(Schedule& schedule, ParallelizationReport& report) const;
-  void overlapPaths(Schedule& schedule, ParallelizationReport& report) const;
+  /// The paper's walk from the end: each path starts as early as possible during the one
+  /// before it, the rest of the plan moving with it.
+  void overlapBackward(Schedule& schedule, ParallelizationReport& report) const;
+  /// Beyond the paper, from the beginning: each path starts as early as its arms and objects
+  /// allow (not before the path before it starts) among the paths already placed.
+  void overlapForward(Schedule& schedule, ParallelizationReport& report) const;
   std::vector<Task> tasks(const Schedule& schedule) const;
   std::string describe(const Schedule& schedule, const Task& task) const;
 

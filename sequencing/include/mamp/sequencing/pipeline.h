@@ -11,6 +11,7 @@
 
 #include "mamp/core/preliminary_checks.h"
 #include "mamp/sequencing/manipulation_sequencer.h"
+#include "mamp/sequencing/motion_parallelizer.h"
 #include "mamp/sequencing/pipeline_config.h"
 #include "mamp/sequencing/plan.h"
 #include "mamp/sequencing/schedule.h"
@@ -40,6 +41,7 @@ struct PipelineResult {
   StageTimes times;
   double sequentialMakespan = 0.0;
   double makespan = 0.0;
+  std::optional<ParallelizationReport> parallelization;  // when the plan was parallelised
 };
 
 class ManipulationPipeline {
