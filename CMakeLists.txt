@@ -19,10 +19,7 @@ add_subdirectory(core)
 add_subdirectory(planners)
 add_subdirectory(sequencing)
 add_subdirectory(app)
-
-if(MAMP_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
+add_subdirectory(benchmarks)  # the suite runner always; the micro-benchmarks with MAMP_BUILD_BENCHMARKS
 
 if(MAMP_BUILD_TESTS)
   enable_testing()

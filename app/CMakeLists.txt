@@ -8,11 +8,22 @@ target_include_directories(mamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mamp_render PUBLIC mamp_sequencing mamp_core PkgConfig::CAIRO)
 mamp_set_warnings(mamp_render)
 
+# The OMPL.app importer (`mamp import-omplapp`): .cfg reading, mesh projection with Assimp,
+# polygon merging (Boost.Geometry for validity checks and hulls).
+add_library(mamp_import
+  import/omplapp_import.cpp
+)
+target_include_directories(mamp_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mamp_import PUBLIC mamp_core PRIVATE assimp::assimp Boost::boost)
+mamp_set_warnings(mamp_import)
+
 # The command-line program: one file per sub-command under cli/.
 add_executable(mamp
   main.cpp
+  cli/bench_command.cpp
   cli/check_command.cpp
   cli/commands.cpp
+  cli/import_omplapp_command.cpp
   cli/plan_command.cpp
   cli/planners_command.cpp
   cli/planning_options.cpp
@@ -22,5 +33,7 @@ add_executable(mamp
   cli/validate_command.cpp
 )
 target_include_directories(mamp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mamp PRIVATE mamp_render mamp_sequencing mamp_planners mamp_core CLI11::CLI11)
+target_link_libraries(mamp PRIVATE mamp_bench mamp_import mamp_render mamp_sequencing mamp_planners mamp_core CLI11::CLI11)
+# `mamp bench` finds benchmarks/plot_results.py in the source tree.
+target_compile_definitions(mamp PRIVATE MAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mamp_set_warnings(mamp)

@@ -8,6 +8,8 @@ std::unique_ptr<Command> makeQueryCommand();
 std::unique_ptr<Command> makePlannersCommand();
 std::unique_ptr<Command> makeValidateCommand();
 std::unique_ptr<Command> makePlanCommand();
+std::unique_ptr<Command> makeBenchCommand();
+std::unique_ptr<Command> makeImportOmplAppCommand();
 
 std::vector<std::unique_ptr<Command>> makeCommands() {
   std::vector<std::unique_ptr<Command>> commands;
@@ -16,7 +18,9 @@ std::vector<std::unique_ptr<Command>> makeCommands() {
   commands.push_back(makePlanCommand());
   commands.push_back(makeQueryCommand());
   commands.push_back(makePlannersCommand());
+  commands.push_back(makeBenchCommand());
   commands.push_back(makeValidateCommand());
+  commands.push_back(makeImportOmplAppCommand());
   return commands;
 }
 

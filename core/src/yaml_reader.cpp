@@ -154,6 +154,15 @@ long long YamlReader::integer(const YAML::Node& node, const std::string& what) c
   return value;
 }
 
+long long YamlReader::integerInRange(const YAML::Node& node, const std::string& what, long long low,
+                                     long long high) const {
+  const long long value = integer(node, what);
+  if (value < low || value > high)
+    fail(node, what + " must be an integer from " + std::to_string(low) + " to " + std::to_string(high) + ", found " +
+                   node.Scalar());
+  return value;
+}
+
 bool YamlReader::boolean(const YAML::Node& node, const std::string& what) const {
   bool value = false;
   if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))

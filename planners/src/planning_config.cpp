@@ -60,11 +60,7 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
   if (const auto n = node["object_planner"]) config.objectPlanner = readPlannerSpec(reader, n, "object_planner");
   if (const auto n = node["arm_planner"]) config.armPlanner = readPlannerSpec(reader, n, "arm_planner");
   if (const auto n = node["time_limit"]) config.timeLimit = reader.positiveNumber(n, "time_limit (seconds per query)");
-  if (const auto n = node["seed"]) {
-    const long long seed = reader.integer(n, "seed");
-    if (seed < 1 || seed > 0xffffffffLL) reader.fail(n, "seed must be an integer from 1 to 4294967295");
-    config.seed = static_cast<unsigned>(seed);
-  }
+  if (const auto n = node["seed"]) config.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
   if (const auto n = node["collision_step"]) config.collisionStep = reader.positiveNumber(n, "collision_step");
   if (const auto n = node["clearance"]) {
     config.clearance = reader.number(n, "clearance");

@@ -12,16 +12,6 @@ namespace ob = ompl::base;
 
 namespace {
 
-OccupancyBitmap makeBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells) {
-  const Aabb2& area = workspace.workspace;
-  const double cell = std::max(area.width(), area.height()) / bitmapCells;
-  const int cellsX = std::max(1, static_cast<int>(std::ceil(area.width() / cell - 1e-9)));
-  const int cellsY = std::max(1, static_cast<int>(std::ceil(area.height() / cell - 1e-9)));
-  OccupancyBitmap bitmap(area, cellsX, cellsY);
-  for (const auto& obstacle : workspace.staticObstacles) bitmap.rasterize(obstacle);
-  return bitmap;
-}
-
 /// Principal direction of the polygon's area (second moments about `center`).
 Vec2 principalAxis(const Polygon& anyOrientation, const Vec2& center) {
   const Polygon body = counterClockwise(anyOrientation);  // the moment sums flip sign otherwise
@@ -49,6 +39,16 @@ Vec2 principalAxis(const Polygon& anyOrientation, const Vec2& center) {
 }
 
 }  // namespace
+
+OccupancyBitmap workspaceBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells) {
+  const Aabb2& area = workspace.workspace;
+  const double cell = std::max(area.width(), area.height()) / bitmapCells;
+  const int cellsX = std::max(1, static_cast<int>(std::ceil(area.width() / cell - 1e-9)));
+  const int cellsY = std::max(1, static_cast<int>(std::ceil(area.height() / cell - 1e-9)));
+  OccupancyBitmap bitmap(area, cellsX, cellsY);
+  for (const auto& obstacle : workspace.staticObstacles) bitmap.rasterize(obstacle);
+  return bitmap;
+}
 
 std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body) {
   Vec2 center = centroid(body);
@@ -79,7 +79,7 @@ std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body
 WorkspaceNf1Potential::WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsigned bitmapCells,
                                              Arbitration arbitration, double epsilon)
     : workspace_(std::move(workspace)),
-      bitmap_(makeBitmap(workspace_, bitmapCells)),
+      bitmap_(workspaceBitmap(workspace_, bitmapCells)),
       arbitration_(arbitration),
       epsilon_(epsilon),
       controlPoints_(chooseControlPoints(workspace_.body)) {}

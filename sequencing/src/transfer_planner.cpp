@@ -268,12 +268,11 @@ class TransferPlanner::Builder {
     items().push_back({std::nullopt, e});
   }
 
-  bool approach(const Grasp& holds, std::size_t sample, int grasp) {
+  /// The grasp's arms come, one after the other in hold order, to their holds at `sample`.
+  bool approach(int grasp, std::size_t sample) {
     const auto& configs = *configsAt(grasp, sample);
-    for (std::size_t k = 0; k < holds.holds.size(); ++k) {
-      const ArmHold& h = holds.holds[k];
-      if (!transit(h.arm, configs[TransferPlanner::holdIndex(grasps_[grasp], h.arm)])) return false;
-    }
+    for (std::size_t k = 0; k < grasps_[grasp].holds.size(); ++k)
+      if (!transit(grasps_[grasp].holds[k].arm, configs[k])) return false;
     return true;
   }
 
@@ -307,7 +306,7 @@ class TransferPlanner::Builder {
 
   bool buildItems() {
     const Interval& first = intervals_.front();
-    if (!approach(grasps_[first.grasp], first.from, first.grasp)) return false;
+    if (!approach(first.grasp, first.from)) return false;
     event(EventType::Grasp, {}, &grasps_[first.grasp]);
     for (std::size_t k = 0; k < intervals_.size(); ++k) {
       const Interval& interval = intervals_[k];

@@ -9,6 +9,7 @@
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/StateValidityChecker.h>
 
+#include "mamp/core/ignored_values.h"
 #include "mamp/core/scene_geometry.h"
 
 namespace mamp {
@@ -27,7 +28,7 @@ class ArmStateSpace : public ompl::base::CompoundStateSpace {
 ArmConfig armConfigOf(const ompl::base::State* state);
 void setArmConfig(ompl::base::State* state, const ArmConfig& q);
 
-class ArmValidityChecker : public ompl::base::StateValidityChecker {
+class ArmValidityChecker : public ompl::base::StateValidityChecker, public IgnoredValues {
  public:
   /// `arms` holds one configuration per scene arm; all but `arm` stay there.
   ArmValidityChecker(ompl::base::SpaceInformation* si, SceneGeometryPtr geometry, int arm,
@@ -35,6 +36,8 @@ class ArmValidityChecker : public ompl::base::StateValidityChecker {
 
   bool isValid(const ompl::base::State* state) const override;
   bool isValid(const ArmConfig& q) const;
+  /// The wrist joint q3 moves no link: arm-arm validity ignores it.
+  std::vector<bool> ignoredValues() const override { return {false, false, true}; }
 
   int arm() const { return arm_; }
   const std::vector<ArmConfig>& arms() const { return arms_; }

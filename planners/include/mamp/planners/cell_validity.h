@@ -1,5 +1,7 @@
 // Validity of grid cell centres, each asked of the SpaceInformation at most once per query. Shared
-// by the search and by potentials that scan the grid, so no cell is ever checked twice.
+// by the search and by potentials that scan the grid, so no cell is ever checked twice. When the
+// validity checker declares values it ignores (core/ignored_values.h), cells differing only there
+// share one check.
 #pragma once
 
 #include <cstdint>
@@ -7,6 +9,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include "mamp/core/ignored_values.h"
 #include "mamp/planners/state_grid.h"
 
 namespace mamp::planners {
@@ -14,12 +17,19 @@ namespace mamp::planners {
 class CellValidity {
  public:
   CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si)
-      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.allocState()) {}
+      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.allocState()) {
+    if (const auto* ignoring = dynamic_cast<const IgnoredValues*>(si.getStateValidityChecker().get())) {
+      const std::vector<bool> ignored = ignoring->ignoredValues();
+      for (unsigned axis = 0; axis < grid.dimension() && axis < ignored.size(); ++axis)
+        if (ignored[axis]) ignoredAxes_.push_back(axis);
+    }
+  }
   ~CellValidity() { si_.freeState(probe_); }
   CellValidity(const CellValidity&) = delete;
   CellValidity& operator=(const CellValidity&) = delete;
 
   bool valid(std::size_t cell) {
+    for (unsigned axis : ignoredAxes_) cell = grid_.withCoordinate(cell, axis, 0);
     std::uint8_t& k = known_[cell];
     if (k == kUnknown) {
       grid_.cellCenter(cell, probe_);
@@ -36,6 +46,7 @@ class CellValidity {
   const ompl::base::SpaceInformation& si_;
   std::vector<std::uint8_t> known_;
   ompl::base::State* probe_;
+  std::vector<unsigned> ignoredAxes_;
   std::uint64_t checks_ = 0;
 };
 

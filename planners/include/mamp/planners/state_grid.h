@@ -47,6 +47,11 @@ class StateGrid {
   /// The cell one step along `direction`, or kNoCell past a non-wrapping edge.
   std::size_t neighbour(std::size_t cell, unsigned direction) const;
   static unsigned opposite(unsigned direction) { return direction ^ 1u; }
+  /// The cell with its coordinate on `axis` replaced by `coordinate`.
+  std::size_t withCoordinate(std::size_t cell, unsigned axis, unsigned coordinate) const {
+    return cell - static_cast<std::size_t>(this->coordinate(cell, axis)) * strides_[axis] +
+           static_cast<std::size_t>(coordinate) * strides_[axis];
+  }
   /// Cells differing by at most one step on every axis (wrapping), the cell itself included.
   bool adjacentOrSame(std::size_t a, std::size_t b) const;
 

@@ -21,6 +21,10 @@ namespace mamp::planners {
 
 enum class Arbitration { Sum, MinPlusEpsilonMax };
 
+/// The potential's bitmap: square cells, `bitmapCells` along the workspace's longer side, with
+/// every static obstacle rasterised.
+OccupancyBitmap workspaceBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells);
+
 class WorkspaceNf1Potential : public GridPotential {
  public:
   /// `bitmapCells`: cells along the workspace's longer side (square cells).

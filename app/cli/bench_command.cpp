@@ -1,0 +1,165 @@
+// `mamp bench SUITE.yaml -o DIR`: runs a benchmark suite (benchmarks/suites/) and writes OMPL .log
+// files, a Planner Arena database, JSON/CSV data, a markdown report and plots into DIR.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "cli/command.h"
+#include "cli/exit_codes.h"
+#include "import/omplapp_import.h"
+#include "mamp/bench/report.h"
+#include "mamp/bench/suite_runner.h"
+#include "mamp/core/input_error.h"
+
+namespace mamp::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The OMPL.app problems a suite names, imported from `dir` (none when `dir` is empty). The
+/// converted scenes are written under `output`/omplapp: their licence keeps them out of the
+/// repository, and there they can be inspected.
+std::vector<bench::BenchQuery> omplappQueries(const bench::Suite& suite, const std::string& dir,
+                                              const std::string& output) {
+  std::vector<bench::BenchQuery> queries;
+  if (dir.empty()) return queries;
+  fs::create_directories(fs::path(output) / "omplapp");
+  for (const auto& problem : suite.omplapp) {
+    const fs::path cfg = fs::path(dir) / problem;
+    if (!fs::exists(cfg)) throw InputError("--omplapp", 0, 0, "no problem " + cfg.string());
+    const fs::path scene = fs::path(output) / "omplapp" / (cfg.stem().string() + ".yaml");
+    const import::ImportResult imported = import::importOmplApp(cfg.string(), scene.string());
+    queries.push_back(bench::objectQuery(imported.scene, "omplapp " + imported.scene.name));
+  }
+  return queries;
+}
+
+class BenchCommand : public Command {
+ public:
+  std::string name() const override { return "bench"; }
+  std::string summary() const override { return "Run a benchmark suite and write logs, a database, a report and plots"; }
+  void configure(CLI::App& app) override {
+    app.add_option("suite", suitePath_, "Suite file (benchmarks/suites/*.yaml)")->required();
+    app.add_option("-o,--output", output_, "Output folder (created)")->required();
+    app.add_option("--omplapp", omplapp_, "Folder of OMPL.app problems (.cfg with their meshes) to include");
+    app.add_option("--shard", shard_, "Run only part k of N of the suite (k/N, 1-based), for a cluster job array");
+    app.add_option("--runs", runs_, "Runs per planner and query (overrides the suite)")->check(CLI::Range(1, 100000));
+    app.add_option("--time-limit", timeLimit_, "Seconds per run (overrides the suite)")->check(CLI::PositiveNumber);
+    app.add_flag("--merge", merge_, "Only merge the shards' results already in the output folder into one report");
+    app.add_flag("--no-plots", noPlots_, "Do not draw PNG plots");
+    app.add_flag("-q,--quiet", quiet_, "No progress bar");
+  }
+
+  int run() override {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const bench::Suite suite = bench::loadSuite(suitePath_);
+    // Before any planner exists, or the seed would not make runs repeat.
+    ompl::RNG::setSeed(suite.seed);
+    bench::RunOptions options;
+    options.outputDir = output_;
+    options.omplappDir = omplapp_;
+    options.runs = runs_;
+    options.timeLimit = timeLimit_;
+    options.progress = !quiet_;
+    options.extraQueries = [this](const bench::Suite& s, const std::string& dir) {
+      return omplappQueries(s, dir, output_);
+    };
+    if (!shard_.empty()) std::tie(options.shardIndex, options.shardCount) = bench::parseShard(shard_);
+    fs::create_directories(output_);
+    const std::string suffix =
+        options.shardCount > 1 ? "-" + std::to_string(options.shardIndex + 1) + "-of-" + std::to_string(options.shardCount) : "";
+
+    if (suite.kind == bench::Suite::Kind::Pipeline) {
+      nlohmann::json records = merge_ ? nlohmann::json::array() : bench::runPipelineSuite(suite, options);
+      if (!merge_) writeJson(fs::path(output_) / ("pipeline-part" + suffix + ".json"), records);
+      if (merge_) records = mergeParts(output_, "pipeline-part");
+      std::cout << bench::writePipelineReport(suite.name, records, output_);
+    } else {
+      bench::SuiteResults results;
+      if (!merge_) {
+        results = bench::runOmplSuite(suite, options);
+        writeJson(fs::path(output_) / ("results-part" + suffix + ".json"), bench::toJson(results));
+      }
+      if (options.shardCount == 1 || merge_) {
+        if (merge_) results = mergeOmplParts(output_);
+        std::cout << bench::writeOmplReport(results, output_);
+        if (bench::buildPlannerArenaDatabase(output_))
+          std::cout << "\nPlanner Arena database: " << (fs::path(output_) / "benchmark.db").string() << "\n";
+      } else {
+        std::cout << "shard " << shard_ << " done: " << results.queries.size()
+                  << " queries; merge with `mamp bench " << suitePath_ << " -o " << output_ << " --merge`\n";
+        return kSuccess;
+      }
+    }
+    if (!noPlots_) bench::drawPlots(output_, plotScript());
+    std::cout << "\nwrote " << output_ << "\n";
+    return kSuccess;
+  }
+
+ private:
+  static void writeJson(const fs::path& path, const nlohmann::json& json) { std::ofstream(path) << json.dump(1); }
+
+  static nlohmann::json readJson(const fs::path& path) {
+    std::ifstream in(path);
+    try {
+      return nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path.string(), 0, 0, std::string("not a benchmark result file: ") + e.what());
+    }
+  }
+
+  static std::vector<fs::path> parts(const std::string& dir, const std::string& prefix) {
+    std::vector<fs::path> found;
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().filename().string().rfind(prefix, 0) == 0 && entry.path().extension() == ".json")
+        found.push_back(entry.path());
+    std::sort(found.begin(), found.end());
+    if (found.empty()) throw InputError(dir, 0, 0, "no " + prefix + "*.json results to merge");
+    return found;
+  }
+
+  static nlohmann::json mergeParts(const std::string& dir, const std::string& prefix) {
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto& path : parts(dir, prefix))
+      for (const auto& record : readJson(path)) all.push_back(record);
+    return all;
+  }
+
+  static bench::SuiteResults mergeOmplParts(const std::string& dir) {
+    bench::SuiteResults merged;
+    bool first = true;
+    for (const auto& path : parts(dir, "results-part")) {
+      bench::SuiteResults part = bench::suiteResultsFromJson(readJson(path));
+      if (first) merged = part, merged.queries.clear(), merged.shard.clear();
+      first = false;
+      for (auto& q : part.queries) merged.queries.push_back(std::move(q));
+    }
+    return merged;
+  }
+
+  static std::string plotScript() {
+    // Next to the sources (MAMP_SOURCE_DIR) for a build tree; the user may also run it by hand.
+    return std::string(MAMP_SOURCE_DIR) + "/benchmarks/plot_results.py";
+  }
+
+  std::string suitePath_;
+  std::string output_;
+  std::string omplapp_;
+  std::string shard_;
+  std::optional<int> runs_;
+  std::optional<double> timeLimit_;
+  bool merge_ = false;
+  bool noPlots_ = false;
+  bool quiet_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> makeBenchCommand() { return std::make_unique<BenchCommand>(); }
+
+}  // namespace mamp::cli

@@ -1,0 +1,70 @@
+// What a benchmark run records, per query and planner, in the form the reports and the JSON and
+// CSV files use. OMPL's own .log files (for ompl_benchmark_statistics / Planner Arena) are
+// written beside them.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mamp::bench {
+
+struct RunRecord {
+  bool solved = false;
+  bool provedInfeasible = false;  // PotentialField exhausted the reachable grid
+  double seconds = 0.0;
+  double length = 0.0;            // raw path length, when solved
+  double simplifiedLength = 0.0;  // after OMPL's simplification, when solved
+  double graph = 0.0;             // planner graph states; PotentialField: expanded cells
+  double potentialSeconds = 0.0;  // PotentialField: time building the potential (NF1)
+  std::string status;
+};
+
+struct PlannerResults {
+  std::string label;
+  std::string plannerName;                   // OMPL's name in the log
+  std::map<std::string, std::string> params;  // after setup (SelfConfig values included)
+  bool anytime = false;
+  std::vector<RunRecord> runs;
+};
+
+struct QueryResults {
+  std::string label;
+  std::string logFile;
+  std::vector<PlannerResults> planners;
+};
+
+struct SuiteResults {
+  std::string suite;
+  std::string kind;  // "ompl"
+  int runs = 0;
+  double timeLimit = 0.0;
+  unsigned seed = 0;
+  std::string shard;  // "k/N", or "" for the whole suite
+  std::vector<QueryResults> queries;
+};
+
+nlohmann::json toJson(const SuiteResults& results);
+SuiteResults suiteResultsFromJson(const nlohmann::json& json);
+
+/// Summary statistics of one planner on one query.
+struct PlannerSummary {
+  double successRate = 0.0;
+  double provedInfeasibleRate = 0.0;
+  double medianSeconds = 0.0;
+  double p90Seconds = 0.0;
+  double medianLength = 0.0;  // over solved runs (NaN if none)
+  double medianSimplifiedLength = 0.0;
+  double medianGraph = 0.0;
+  double medianPotentialSeconds = 0.0;
+};
+
+PlannerSummary summarize(const PlannerResults& results);
+
+double median(std::vector<double> values);
+/// The p-quantile (0..1) by linear interpolation.
+double quantile(std::vector<double> values, double p);
+
+}  // namespace mamp::bench

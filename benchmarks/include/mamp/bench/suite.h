@@ -1,0 +1,75 @@
+// Benchmark suites (benchmarks/suites/*.yaml, format in docs/benchmarks.md): which queries or
+// scenes, which planners or planner configurations, how many runs, the limits and the seed.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mamp/planners/planner_spec.h"
+
+namespace mamp::bench {
+
+/// A planner to compare, under the name it gets in the logs and reports.
+struct BenchPlanner {
+  std::string label;
+  planners::PlannerSpec spec;
+};
+
+/// One path query. Object queries move `object` with `atGoal` at their goals and the rest at
+/// their initial poses (a sequencing step); arm queries move `arm` between two configurations.
+struct QuerySpec {
+  enum class Kind { Object, Arm };
+  Kind kind = Kind::Object;
+  std::string scene;  // path, relative to the suite file's folder or the working directory
+  std::string object;
+  std::vector<std::string> atGoal;
+  bool graspable = false;  // object queries: validity also asks graspability, as arm planning does
+  std::string arm;
+  std::optional<std::vector<double>> armStart;  // nothing: the rest configuration
+  std::optional<std::vector<double>> armGoal;   // nothing: a grasp of `graspObject`
+  std::string graspObject;
+  bool graspAtGoal = false;  // the grasp at the object's goal (else at its initial pose)
+  std::string label;         // the experiment's name in logs and reports
+};
+
+struct RandomWorlds {
+  int count = 0;
+  unsigned seed = 1;
+  int obstacles = 10;
+};
+
+/// A planner configuration of the pipeline suite: a --config file, under a label.
+struct PipelineSetup {
+  std::string label;
+  std::string configFile;
+};
+
+struct Suite {
+  enum class Kind { Ompl, Pipeline };
+
+  std::string name;
+  std::string file;
+  Kind kind = Kind::Ompl;
+  int runs = 10;
+  double timeLimit = 5.0;     // seconds per run
+  double memoryLimit = 4096;  // MB per run
+  unsigned seed = 1;
+  bool simplify = true;
+  bool firstSolution = true;  // anytime planners stop at their first solution
+  std::vector<BenchPlanner> planners;
+  std::vector<QuerySpec> queries;
+  RandomWorlds randomWorlds;
+  std::vector<std::string> omplapp;  // problem .cfg names, looked up in --omplapp DIR
+  std::vector<std::string> scenes;   // pipeline suite
+  std::vector<PipelineSetup> setups;  // pipeline suite
+};
+
+/// Reads a suite; every problem is an InputError at its place in the file.
+Suite loadSuite(const std::string& path);
+
+/// `path` as written in the suite: relative to the suite file's folder if it exists there, else
+/// to the working directory.
+std::string resolvePath(const Suite& suite, const std::string& path);
+
+}  // namespace mamp::bench

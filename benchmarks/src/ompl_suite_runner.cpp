@@ -1,0 +1,151 @@
+#include <filesystem>
+#include <limits>
+
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include "mamp/bench/suite_runner.h"
+#include "mamp/core/input_error.h"
+#include "mamp/planners/planner_registry.h"
+#include "mamp/planners/potential_field.h"
+#include "progress_bar.h"
+
+namespace mamp::bench {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace ot = ompl::tools;
+
+namespace {
+
+std::string plannerName(const std::string& label) {
+  std::string name;
+  for (char c : label) name += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  while (name.find("__") != std::string::npos) name.replace(name.find("__"), 2, "_");
+  while (!name.empty() && name.back() == '_') name.pop_back();
+  return name;
+}
+
+double number(const ot::Benchmark::RunProperties& run, const std::string& key) {
+  const auto it = run.find(key);
+  if (it == run.end() || it->second.empty()) return 0.0;
+  try {
+    return std::stod(it->second);
+  } catch (const std::exception&) {
+    return 0.0;
+  }
+}
+
+RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
+  RunRecord r;
+  // OMPL counts approximate solutions as solved; only exact ones are solutions here.
+  const int status = static_cast<int>(number(run, "status ENUM"));
+  r.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+  r.provedInfeasible = number(run, "proved infeasible BOOLEAN") > 0.5;
+  r.seconds = number(run, "time REAL");
+  r.length = r.solved ? number(run, "solution length REAL") : 0.0;
+  r.simplifiedLength = r.solved ? number(run, "simplified solution length REAL") : 0.0;
+  if (r.solved && r.simplifiedLength <= 0.0) r.simplifiedLength = r.length;
+  r.graph = run.count("expanded cells INTEGER") ? number(run, "expanded cells INTEGER") : number(run, "graph states INTEGER");
+  r.potentialSeconds = number(run, "nf1 time REAL");
+  r.status = r.provedInfeasible ? "proved infeasible" : ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(status)).asString();
+  return r;
+}
+
+}  // namespace
+
+std::pair<int, int> parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  int k = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    k = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("k");
+    n = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("n");
+  } catch (const std::exception&) {
+    throw InputError("--shard", 0, 0, "'" + text + "': expected k/N, e.g. 2/8");
+  }
+  if (n < 1 || k < 1 || k > n) throw InputError("--shard", 0, 0, "'" + text + "': need 1 <= k <= N");
+  return {k - 1, n};
+}
+
+SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
+  std::vector<BenchQuery> queries = buildQueries(suite, options.omplappDir);
+  if (options.extraQueries) {
+    auto extra = options.extraQueries(suite, options.omplappDir);
+    for (auto& q : extra) queries.push_back(std::move(q));
+  }
+  const int runs = options.runs.value_or(suite.runs);
+  const double timeLimit = options.timeLimit.value_or(suite.timeLimit);
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    if (static_cast<int>(i % options.shardCount) == options.shardIndex) mine.push_back(i);
+
+  SuiteResults results;
+  results.suite = suite.name;
+  results.kind = "ompl";
+  results.runs = runs;
+  results.timeLimit = timeLimit;
+  results.seed = suite.seed;
+  if (options.shardCount > 1)
+    results.shard = std::to_string(options.shardIndex + 1) + "/" + std::to_string(options.shardCount);
+
+  ProgressBar progress(mine.size() * suite.planners.size() * static_cast<std::size_t>(runs), options.progress);
+  std::filesystem::create_directories(options.outputDir);
+  for (std::size_t index : mine) {
+    BenchQuery& query = queries[index];
+    og::SimpleSetup setup(query.si);
+    setup.setStartAndGoalStates(*query.start, *query.goal);
+    if (suite.firstSolution) {
+      // A plain path-length objective whose threshold any path meets: anytime planners stop at
+      // their first solution instead of spending the whole time limit improving it.
+      auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(query.si);
+      objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+      setup.setOptimizationObjective(objective);
+    }
+    ot::Benchmark benchmark(setup, query.experiment);
+    std::vector<ob::PlannerPtr> planners;
+    for (const auto& p : suite.planners) {
+      ob::PlannerPtr planner = planners::createPlanner(p.spec, query.si);
+      planner->setName(plannerName(p.label));
+      if (suite.firstSolution && planner->params().hasParam("stop_on_each_solution_improvement"))
+        planner->params().setParam("stop_on_each_solution_improvement", "1");
+      benchmark.addPlanner(planner);
+      planners.push_back(planner);
+    }
+    benchmark.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.step(query.experiment + " " + planner->getName()); });
+    benchmark.setPostRunEvent([](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+      if (const auto* pf = dynamic_cast<const planners::PotentialField*>(planner.get())) {
+        run["expanded cells INTEGER"] = std::to_string(pf->expandedCells());
+        run["nf1 time REAL"] = std::to_string(pf->potentialSeconds());
+        run["validity checks INTEGER"] = std::to_string(pf->validityChecks());
+        run["proved infeasible BOOLEAN"] = pf->provedInfeasible() ? "1" : "0";
+      }
+    });
+    ot::Benchmark::Request request(timeLimit, suite.memoryLimit, static_cast<unsigned>(runs), 0.05,
+                                   /*displayProgress=*/false, /*saveConsoleOutput=*/false, suite.simplify);
+    benchmark.benchmark(request);
+    const std::string log = (std::filesystem::path(options.outputDir) / (query.experiment + ".log")).string();
+    benchmark.saveResultsToFile(log.c_str());
+
+    QueryResults qr{query.label, std::filesystem::path(log).filename().string(), {}};
+    const auto& experiment = benchmark.getRecordedExperimentData();
+    for (std::size_t p = 0; p < planners.size(); ++p) {
+      PlannerResults pr;
+      pr.label = suite.planners[p].label;
+      pr.plannerName = planners[p]->getName();
+      const auto* entry = planners::findPlanner(suite.planners[p].spec.type);
+      pr.anytime = entry && entry->anytime;
+      planners[p]->params().getParams(pr.params);
+      for (const auto& run : experiment.planners[p].runs) pr.runs.push_back(recordOf(run));
+      qr.planners.push_back(std::move(pr));
+    }
+    results.queries.push_back(std::move(qr));
+  }
+  return results;
+}
+
+}  // namespace mamp::bench

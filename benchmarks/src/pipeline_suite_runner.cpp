@@ -1,0 +1,106 @@
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "mamp/bench/suite_runner.h"
+#include "mamp/core/scene_loader.h"
+#include "mamp/planners/planner_registry.h"
+#include "mamp/sequencing/pipeline.h"
+#include "mamp/sequencing/plan_validator.h"
+#include "progress_bar.h"
+
+namespace mamp::bench {
+
+namespace {
+
+using namespace mamp::sequencing;
+
+/// Reseeds OMPL between runs of one process. OMPL complains (as an error) when seeding after its
+/// first generator exists, yet reseeds all the same: the complaint is silenced.
+void reseed(unsigned seed) {
+  const auto level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed);
+  ompl::msg::setLogLevel(level);
+}
+
+std::string outcomeName(PipelineResult::Outcome outcome) {
+  switch (outcome) {
+    case PipelineResult::Outcome::Planned:
+      return "planned";
+    case PipelineResult::Outcome::NoPlan:
+      return "no plan";
+    default:
+      return "check failed";
+  }
+}
+
+}  // namespace
+
+nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
+  const int runs = options.runs.value_or(suite.runs);
+  struct Item {
+    std::size_t scene, setup;
+    int run;
+  };
+  std::vector<Item> items;
+  for (std::size_t s = 0; s < suite.scenes.size(); ++s)
+    for (std::size_t c = 0; c < suite.setups.size(); ++c)
+      for (int r = 0; r < runs; ++r)
+        items.push_back({s, c, r});
+  std::vector<Item> mine;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    if (static_cast<int>(i % options.shardCount) == options.shardIndex) mine.push_back(items[i]);
+
+  ProgressBar progress(mine.size(), options.progress);
+  nlohmann::json records = nlohmann::json::array();
+  for (const Item& item : mine) {
+    const Scene scene = loadScene(resolvePath(suite, suite.scenes[item.scene]));
+    const PipelineSetup& setup = suite.setups[item.setup];
+    PipelineConfig config;
+    readPipelineConfig(YamlReader(scene.planning.sourceFile), scene.planning.node, config);
+    const YamlReader reader(resolvePath(suite, setup.configFile));
+    readPipelineConfig(reader, reader.parseFile(), config);
+    if (options.timeLimit) config.planning.timeLimit = *options.timeLimit;
+    config.planning.seed = suite.seed + static_cast<unsigned>(item.run);
+    reseed(config.planning.seed);
+    planners::validatePlanningConfig(config.planning);
+
+    auto geometry = std::make_shared<const SceneGeometry>(
+        scene, planners::resolvedClearance(config.planning, scene.workspace));
+    const PipelineResult result = ManipulationPipeline(geometry, config).run();
+    nlohmann::json record = {{"scene", scene.name},
+                             {"config", setup.label},
+                             {"run", item.run},
+                             {"seed", config.planning.seed},
+                             {"outcome", outcomeName(result.outcome)},
+                             {"seconds", result.times.total},
+                             {"seconds_checks", result.times.preliminaryChecks},
+                             {"seconds_sequencing", result.times.sequencing},
+                             {"seconds_arm_planning", result.times.armPlanning},
+                             {"seconds_parallelization", result.times.parallelization},
+                             {"seconds_frames", result.times.frames},
+                             {"sequences_considered", result.sequencing.sequencesConsidered},
+                             {"object_queries", result.sequencing.objectQueries},
+                             {"memo_hits", result.sequencing.memoHits},
+                             {"arm_stage_attempts", result.sequencing.armStageAttempts}};
+    bool valid = false;
+    if (result.plan) {
+      valid = validatePlan(scene, *result.plan).valid();
+      std::map<std::string, int> events;
+      for (const auto& e : result.plan->events) ++events[toString(e.type)];
+      std::string sequence;
+      for (int o : result.sequence) sequence += (sequence.empty() ? "" : " ") + scene.objects[o].name;
+      record["makespan"] = result.makespan;
+      record["sequential_makespan"] = result.sequentialMakespan;
+      record["sequence"] = sequence;
+      record["events"] = events;
+    }
+    record["valid"] = valid;
+    record["success"] = valid;
+    records.push_back(record);
+    progress.step(scene.name + " " + setup.label);
+  }
+  return records;
+}
+
+}  // namespace mamp::bench

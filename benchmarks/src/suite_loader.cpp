@@ -1,0 +1,129 @@
+#include <filesystem>
+
+#include "mamp/bench/suite.h"
+#include "mamp/core/yaml_reader.h"
+#include "mamp/planners/planning_config.h"
+
+namespace mamp::bench {
+
+namespace {
+
+std::vector<std::string> strings(const YamlReader& reader, const YAML::Node& node, const std::string& what) {
+  reader.expectSequence(node, what);
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(reader.string(node[i], what + " element " + std::to_string(i)));
+  return out;
+}
+
+BenchPlanner readPlanner(const YamlReader& reader, const YAML::Node& node) {
+  BenchPlanner planner;
+  YAML::Node spec = node;
+  if (node.IsMap() && node["label"]) {
+    planner.label = reader.string(node["label"], "planner label");
+    spec = YAML::Clone(node);
+    spec.remove("label");
+  }
+  planner.spec = planners::readPlannerSpec(reader, spec, "a suite planner");
+  if (planner.label.empty()) planner.label = planner.spec.describe();
+  return planner;
+}
+
+QuerySpec readQuery(const YamlReader& reader, const YAML::Node& node) {
+  reader.expectMapping(node, "a query",
+                       {"scene", "object", "at_goal", "graspable", "arm", "start", "goal", "label"});
+  QuerySpec q;
+  q.scene = reader.string(reader.require(node, "scene", "a query"), "query scene");
+  if (node["object"] && node["arm"]) reader.fail(node, "a query moves either an object or an arm, not both");
+  if (node["object"]) {
+    q.kind = QuerySpec::Kind::Object;
+    q.object = reader.string(node["object"], "query object");
+    if (node["at_goal"]) q.atGoal = strings(reader, node["at_goal"], "at_goal");
+    if (node["graspable"]) q.graspable = reader.boolean(node["graspable"], "graspable");
+    if (node["start"] || node["goal"]) reader.fail(node, "object queries go from the initial pose to the goal: no start/goal keys");
+  } else if (node["arm"]) {
+    q.kind = QuerySpec::Kind::Arm;
+    q.arm = reader.string(node["arm"], "query arm");
+    if (const auto s = node["start"]; s && !(s.IsScalar() && s.Scalar() == "rest"))
+      q.armStart = reader.numbers(s, "arm start [q1, q2, q3] (or rest)", 3);
+    const YAML::Node goal = reader.require(node, "goal", "an arm query");
+    if (goal.IsMap()) {
+      reader.expectMapping(goal, "an arm goal", {"grasp", "pose"});
+      q.graspObject = reader.string(reader.require(goal, "grasp", "an arm goal"), "grasped object");
+      if (goal["pose"]) {
+        const std::string pose = reader.string(goal["pose"], "grasp pose");
+        if (pose != "initial" && pose != "goal") reader.fail(goal["pose"], "grasp pose must be initial or goal");
+        q.graspAtGoal = pose == "goal";
+      }
+    } else {
+      q.armGoal = reader.numbers(goal, "arm goal [q1, q2, q3] or {grasp: OBJECT, pose: initial|goal}", 3);
+    }
+  } else {
+    reader.fail(node, "a query needs 'object' (an object query) or 'arm' (an arm transit query)");
+  }
+  if (node["label"]) q.label = reader.string(node["label"], "query label");
+  return q;
+}
+
+}  // namespace
+
+Suite loadSuite(const std::string& path) {
+  const YamlReader reader(path);
+  const YAML::Node root = reader.parseFile();
+  reader.expectMapping(root, "the suite",
+                       {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify", "first_solution",
+                        "planners", "queries", "random_worlds", "omplapp", "scenes", "configs"});
+  Suite suite;
+  suite.file = path;
+  suite.name = reader.string(reader.require(root, "name", "the suite"), "suite name");
+  const std::string kind = reader.string(reader.require(root, "kind", "the suite"), "suite kind");
+  if (kind == "ompl") suite.kind = Suite::Kind::Ompl;
+  else if (kind == "pipeline") suite.kind = Suite::Kind::Pipeline;
+  else reader.fail(root["kind"], "suite kind must be ompl or pipeline, found '" + kind + "'");
+  if (const auto n = root["runs"]) suite.runs = static_cast<int>(reader.integerInRange(n, "runs", 1, 100000));
+  if (const auto n = root["time_limit"]) suite.timeLimit = reader.positiveNumber(n, "time_limit (seconds per run)");
+  if (const auto n = root["memory_limit"]) suite.memoryLimit = reader.positiveNumber(n, "memory_limit (MB)");
+  if (const auto n = root["seed"]) suite.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
+  if (const auto n = root["simplify"]) suite.simplify = reader.boolean(n, "simplify");
+  if (const auto n = root["first_solution"]) suite.firstSolution = reader.boolean(n, "first_solution");
+
+  if (suite.kind == Suite::Kind::Ompl) {
+    const YAML::Node list = reader.require(root, "planners", "an ompl suite");
+    reader.expectSequence(list, "planners");
+    for (const auto& p : list) suite.planners.push_back(readPlanner(reader, p));
+    if (const auto n = root["queries"]) {
+      reader.expectSequence(n, "queries");
+      for (const auto& q : n) suite.queries.push_back(readQuery(reader, q));
+    }
+    if (const auto n = root["random_worlds"]) {
+      reader.expectMapping(n, "random_worlds", {"count", "seed", "obstacles"});
+      suite.randomWorlds.count = static_cast<int>(reader.integer(reader.require(n, "count", "random_worlds"), "count"));
+      if (n["seed"]) suite.randomWorlds.seed = static_cast<unsigned>(reader.integer(n["seed"], "random_worlds seed"));
+      if (n["obstacles"]) suite.randomWorlds.obstacles = static_cast<int>(reader.integer(n["obstacles"], "obstacles"));
+      if (suite.randomWorlds.count < 0 || suite.randomWorlds.obstacles < 0)
+        reader.fail(n, "random_worlds counts must not be negative");
+    }
+    if (const auto n = root["omplapp"]) suite.omplapp = strings(reader, n, "omplapp");
+    if (suite.queries.empty() && suite.randomWorlds.count == 0 && suite.omplapp.empty())
+      reader.fail(root, "the suite has no queries, random_worlds or omplapp problems");
+  } else {
+    suite.scenes = strings(reader, reader.require(root, "scenes", "a pipeline suite"), "scenes");
+    const YAML::Node configs = reader.require(root, "configs", "a pipeline suite");
+    reader.expectSequence(configs, "configs");
+    for (const auto& c : configs) {
+      reader.expectMapping(c, "a pipeline configuration", {"label", "file"});
+      suite.setups.push_back({reader.string(reader.require(c, "label", "a configuration"), "label"),
+                              reader.string(reader.require(c, "file", "a configuration"), "file")});
+    }
+  }
+  return suite;
+}
+
+std::string resolvePath(const Suite& suite, const std::string& path) {
+  namespace fs = std::filesystem;
+  if (fs::path(path).is_absolute()) return path;
+  const fs::path besideSuite = fs::path(suite.file).parent_path() / path;
+  if (fs::exists(besideSuite)) return besideSuite.string();
+  return path;
+}
+
+}  // namespace mamp::bench
