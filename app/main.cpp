@@ -10,7 +10,8 @@
 
 int main(int argc, char** argv) {
   using namespace mamp::cli;
-  CLI::App app{"mamp: multi-arm manipulation planning (after Koga, Lastennet, Latombe and Li, 1992)"};
+  CLI::App app{
+      "mamp: multi-arm manipulation planning (after Koga, Lastennet, Latombe and Li, 1992)"};
   app.require_subcommand(1);
   auto commands = makeCommands();
   std::vector<std::pair<CLI::App*, Command*>> registered;

@@ -20,6 +20,7 @@ def slug(text):
 
 def plot_ompl(results, folder):
     for index, query in enumerate(results["queries"]):
+        query = dict(query, planners=[p for p in query["planners"] if not p.get("unsupported")])
         labels = [p["label"] for p in query["planners"]]
         times = [[r["seconds"] for r in p["runs"]] for p in query["planners"]]
         success = [100.0 * sum(r["solved"] for r in p["runs"]) / max(1, len(p["runs"])) for p in query["planners"]]

@@ -22,3 +22,17 @@ mamp_add_test_suite(mamp_app_tests app mamp_import mamp_sequencing mamp_core)
 mamp_add_test_suite(mamp_planners_tests planners mamp_planners mamp_core)
 mamp_add_test_suite(mamp_sequencing_tests sequencing mamp_sequencing mamp_planners mamp_core)
 mamp_add_test_suite(mamp_bench_tests bench mamp_bench mamp_sequencing mamp_planners mamp_core)
+
+# The tree stays formatted (.clang-format): a test fails on any file clang-format would change.
+find_program(MAMP_CLANG_FORMAT NAMES clang-format)
+if(MAMP_CLANG_FORMAT)
+  file(GLOB_RECURSE mamp_formatted_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/core/*.h ${PROJECT_SOURCE_DIR}/core/*.cpp
+    ${PROJECT_SOURCE_DIR}/planners/*.h ${PROJECT_SOURCE_DIR}/planners/*.cpp
+    ${PROJECT_SOURCE_DIR}/sequencing/*.h ${PROJECT_SOURCE_DIR}/sequencing/*.cpp
+    ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp
+    ${PROJECT_SOURCE_DIR}/benchmarks/*.h ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp
+    ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+  add_test(NAME SourcesAreClangFormatted
+           COMMAND ${MAMP_CLANG_FORMAT} --dry-run --Werror ${mamp_formatted_sources})
+endif()

@@ -42,15 +42,22 @@ std::vector<bench::BenchQuery> omplappQueries(const bench::Suite& suite, const s
 class BenchCommand : public Command {
  public:
   std::string name() const override { return "bench"; }
-  std::string summary() const override { return "Run a benchmark suite and write logs, a database, a report and plots"; }
+  std::string summary() const override {
+    return "Run a benchmark suite and write logs, a database, a report and plots";
+  }
   void configure(CLI::App& app) override {
     app.add_option("suite", suitePath_, "Suite file (benchmarks/suites/*.yaml)")->required();
     app.add_option("-o,--output", output_, "Output folder (created)")->required();
-    app.add_option("--omplapp", omplapp_, "Folder of OMPL.app problems (.cfg with their meshes) to include");
-    app.add_option("--shard", shard_, "Run only part k of N of the suite (k/N, 1-based), for a cluster job array");
-    app.add_option("--runs", runs_, "Runs per planner and query (overrides the suite)")->check(CLI::Range(1, 100000));
-    app.add_option("--time-limit", timeLimit_, "Seconds per run (overrides the suite)")->check(CLI::PositiveNumber);
-    app.add_flag("--merge", merge_, "Only merge the shards' results already in the output folder into one report");
+    app.add_option("--omplapp", omplapp_,
+                   "Folder of OMPL.app problems (.cfg with their meshes) to include");
+    app.add_option("--shard", shard_,
+                   "Run only part k of N of the suite (k/N, 1-based), for a cluster job array");
+    app.add_option("--runs", runs_, "Runs per planner and query (overrides the suite)")
+        ->check(CLI::Range(1, 100000));
+    app.add_option("--time-limit", timeLimit_, "Seconds per run (overrides the suite)")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--merge", merge_,
+                 "Only merge the shards' results already in the output folder into one report");
     app.add_flag("--no-plots", noPlots_, "Do not draw PNG plots");
     app.add_flag("-q,--quiet", quiet_, "No progress bar");
   }
@@ -69,13 +76,17 @@ class BenchCommand : public Command {
     options.extraQueries = [this](const bench::Suite& s, const std::string& dir) {
       return omplappQueries(s, dir, output_);
     };
-    if (!shard_.empty()) std::tie(options.shardIndex, options.shardCount) = bench::parseShard(shard_);
+    if (!shard_.empty())
+      std::tie(options.shardIndex, options.shardCount) = bench::parseShard(shard_);
     fs::create_directories(output_);
-    const std::string suffix =
-        options.shardCount > 1 ? "-" + std::to_string(options.shardIndex + 1) + "-of-" + std::to_string(options.shardCount) : "";
+    const std::string suffix = options.shardCount > 1
+                                   ? "-" + std::to_string(options.shardIndex + 1) + "-of-" +
+                                         std::to_string(options.shardCount)
+                                   : "";
 
     if (suite.kind == bench::Suite::Kind::Pipeline) {
-      nlohmann::json records = merge_ ? nlohmann::json::array() : bench::runPipelineSuite(suite, options);
+      nlohmann::json records =
+          merge_ ? nlohmann::json::array() : bench::runPipelineSuite(suite, options);
       if (!merge_) writeJson(fs::path(output_) / ("pipeline-part" + suffix + ".json"), records);
       if (merge_) records = mergeParts(output_, "pipeline-part");
       std::cout << bench::writePipelineReport(suite.name, records, output_);
@@ -89,10 +100,12 @@ class BenchCommand : public Command {
         if (merge_) results = mergeOmplParts(output_);
         std::cout << bench::writeOmplReport(results, output_);
         if (bench::buildPlannerArenaDatabase(output_))
-          std::cout << "\nPlanner Arena database: " << (fs::path(output_) / "benchmark.db").string() << "\n";
+          std::cout << "\nPlanner Arena database: " << (fs::path(output_) / "benchmark.db").string()
+                    << "\n";
       } else {
         std::cout << "shard " << shard_ << " done: " << results.queries.size()
-                  << " queries; merge with `mamp bench " << suitePath_ << " -o " << output_ << " --merge`\n";
+                  << " queries; merge with `mamp bench " << suitePath_ << " -o " << output_
+                  << " --merge`\n";
         return kSuccess;
       }
     }
@@ -102,21 +115,25 @@ class BenchCommand : public Command {
   }
 
  private:
-  static void writeJson(const fs::path& path, const nlohmann::json& json) { std::ofstream(path) << json.dump(1); }
+  static void writeJson(const fs::path& path, const nlohmann::json& json) {
+    std::ofstream(path) << json.dump(1);
+  }
 
   static nlohmann::json readJson(const fs::path& path) {
     std::ifstream in(path);
     try {
       return nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {
-      throw InputError(path.string(), 0, 0, std::string("not a benchmark result file: ") + e.what());
+      throw InputError(path.string(), 0, 0,
+                       std::string("not a benchmark result file: ") + e.what());
     }
   }
 
   static std::vector<fs::path> parts(const std::string& dir, const std::string& prefix) {
     std::vector<fs::path> found;
     for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.path().filename().string().rfind(prefix, 0) == 0 && entry.path().extension() == ".json")
+      if (entry.path().filename().string().rfind(prefix, 0) == 0 &&
+          entry.path().extension() == ".json")
         found.push_back(entry.path());
     std::sort(found.begin(), found.end());
     if (found.empty()) throw InputError(dir, 0, 0, "no " + prefix + "*.json results to merge");
@@ -160,6 +177,8 @@ class BenchCommand : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> makeBenchCommand() { return std::make_unique<BenchCommand>(); }
+std::unique_ptr<Command> makeBenchCommand() {
+  return std::make_unique<BenchCommand>();
+}
 
 }  // namespace mamp::cli

@@ -38,7 +38,8 @@ class CheckCommand : public Command {
     }
     const auto failures = report.failures();
     if (failures.empty()) {
-      std::cout << scene_.path << ": all " << report.results.size() << " preliminary checks passed\n";
+      std::cout << scene_.path << ": all " << report.results.size()
+                << " preliminary checks passed\n";
       return kSuccess;
     }
     std::cout << scene_.path << ": " << failures.size() << " of " << report.results.size()
@@ -54,6 +55,8 @@ class CheckCommand : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> makeCheckCommand() { return std::make_unique<CheckCommand>(); }
+std::unique_ptr<Command> makeCheckCommand() {
+  return std::make_unique<CheckCommand>();
+}
 
 }  // namespace mamp::cli

@@ -28,8 +28,7 @@ class ImportOmplAppCommand : public Command {
       std::cerr << cfg_ << ": warning: " << warning << "\n";
     const Scene& scene = result.scene;
     std::size_t vertices = 0;
-    for (const auto& obstacle : scene.obstacles)
-      vertices += obstacle.polygon.size();
+    for (const auto& obstacle : scene.obstacles) vertices += obstacle.polygon.size();
     const MovableObject& robot = scene.objects.front();
     std::cout << "imported  " << scene.name << " from " << cfg_ << "\n"
               << "world     " << result.worldTriangles << " triangles, footprint area "

@@ -27,12 +27,15 @@ std::string names(const Scene& scene, const std::vector<int>& arms) {
 class PlanCommand : public Command {
  public:
   std::string name() const override { return "plan"; }
-  std::string summary() const override { return "Plan the whole manipulation: sequence, arm paths, schedule"; }
+  std::string summary() const override {
+    return "Plan the whole manipulation: sequence, arm paths, schedule";
+  }
   void configure(CLI::App& app) override {
     scene_.addTo(app);
     planning_.addTo(app);
     app.add_option("-o,--output", output_, "Write the plan (JSON, mamp-plan/1)");
-    app.add_flag("--no-parallelize", noParallelize_, "Keep the sequential plan (no motion parallelization)");
+    app.add_flag("--no-parallelize", noParallelize_,
+                 "Keep the sequential plan (no motion parallelization)");
   }
 
   int run() override {
@@ -58,41 +61,44 @@ class PlanCommand : public Command {
         std::cout << "  " << r.sequences << (r.sequences == 1 ? " sequence " : " sequences ");
         if (!r.suffix.empty()) {
           std::cout << "ending ";
-          for (std::size_t i = 0; i < r.suffix.size(); ++i) std::cout << (i ? ", " : "") << scene.objects[r.suffix[i]].name;
+          for (std::size_t i = 0; i < r.suffix.size(); ++i)
+            std::cout << (i ? ", " : "") << scene.objects[r.suffix[i]].name;
           std::cout << " ";
         }
-        std::cout << "fail at " << toString(r.stage) << ": " << pipeline.describeStep(r.object, r.atGoal) << ": "
-                  << r.reason << "\n";
+        std::cout << "fail at " << toString(r.stage) << ": "
+                  << pipeline.describeStep(r.object, r.atGoal) << ": " << r.reason << "\n";
       }
       return kNoPlan;
     }
 
     const Plan& plan = *result.plan;
     std::cout << "sequence    ";
-    for (std::size_t i = 0; i < plan.sequence.size(); ++i) std::cout << (i ? ", " : "") << scene.objects[plan.sequence[i]].name;
+    for (std::size_t i = 0; i < plan.sequence.size(); ++i)
+      std::cout << (i ? ", " : "") << scene.objects[plan.sequence[i]].name;
     std::cout << "\nevents\n";
     for (const auto& e : plan.events) {
-      std::cout << "  t=" << std::setw(7) << e.t << "  " << std::left << std::setw(8) << toString(e.type)
-                << std::right << " " << scene.objects[e.object].name;
+      std::cout << "  t=" << std::setw(7) << e.t << "  " << std::left << std::setw(8)
+                << toString(e.type) << std::right << " " << scene.objects[e.object].name;
       if (!e.fromArms.empty()) std::cout << "  from " << names(scene, e.fromArms);
       if (!e.toArms.empty()) std::cout << "  to " << names(scene, e.toArms);
       std::cout << "\n";
     }
     const auto& t = result.times;
-    std::cout << "seconds     checks " << t.preliminaryChecks << ", sequencing " << t.sequencing << ", arm planning "
-              << t.armPlanning << ", parallelization " << t.parallelization << ", frames " << t.frames << ", total "
-              << t.total << "\n";
+    std::cout << "seconds     checks " << t.preliminaryChecks << ", sequencing " << t.sequencing
+              << ", arm planning " << t.armPlanning << ", parallelization " << t.parallelization
+              << ", frames " << t.frames << ", total " << t.total << "\n";
     if (result.parallelization) {
       const auto& p = *result.parallelization;
-      std::cout << "parallel    " << p.strategy << " overlap; " << p.mergedReturns << " returns to rest dropped, "
-                << p.waits << " arms wait in place, " << p.simulations << " schedules simulated\n";
+      std::cout << "parallel    " << p.strategy << " overlap; " << p.mergedReturns
+                << " returns to rest dropped, " << p.waits << " arms wait in place, "
+                << p.simulations << " schedules simulated\n";
       for (const auto& o : p.overlaps)
-        std::cout << "  overlap   " << o.second << " starts " << o.overlap << " s before " << o.first << " ends ("
-                  << o.firstDuration << " s)\n";
+        std::cout << "  overlap   " << o.second << " starts " << o.overlap << " s before "
+                  << o.first << " ends (" << o.firstDuration << " s)\n";
     }
-    std::cout << "makespan    " << plan.makespan << " s, sequential " << result.sequentialMakespan << " s, ratio "
-              << std::setprecision(3) << plan.makespan / result.sequentialMakespan << std::setprecision(2) << ", "
-              << plan.frames.size() << " frames\n";
+    std::cout << "makespan    " << plan.makespan << " s, sequential " << result.sequentialMakespan
+              << " s, ratio " << std::setprecision(3) << plan.makespan / result.sequentialMakespan
+              << std::setprecision(2) << ", " << plan.frames.size() << " frames\n";
 
     const ValidationReport report = validatePlan(scene, plan);
     if (!output_.empty()) {
@@ -100,7 +106,8 @@ class PlanCommand : public Command {
       std::cout << "wrote       " << output_ << "\n";
     }
     if (!report.valid()) {
-      std::cout << "the plan FAILS validation (a bug in mamp; please report it): " << report.summary() << "\n";
+      std::cout << "the plan FAILS validation (a bug in mamp; please report it): "
+                << report.summary() << "\n";
       for (std::size_t i = 0; i < std::min<std::size_t>(20, report.violations.size()); ++i)
         std::cout << "  " << formatViolation(report.violations[i]) << "\n";
       return kInvalidPlan;
@@ -111,10 +118,10 @@ class PlanCommand : public Command {
  private:
   static void printCounts(const PipelineResult& result) {
     const auto& s = result.sequencing;
-    std::cout << "queries     " << s.sequencesConsidered << (s.sequencesConsidered == 1 ? " sequence" : " sequences")
-              << " considered, " << s.objectQueries
-              << " object queries planned, " << s.memoHits << " memo hits, " << s.armStageAttempts
-              << " arm-stage attempts\n";
+    std::cout << "queries     " << s.sequencesConsidered
+              << (s.sequencesConsidered == 1 ? " sequence" : " sequences") << " considered, "
+              << s.objectQueries << " object queries planned, " << s.memoHits << " memo hits, "
+              << s.armStageAttempts << " arm-stage attempts\n";
   }
 
   SceneOptions scene_;
@@ -125,6 +132,8 @@ class PlanCommand : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> makePlanCommand() { return std::make_unique<PlanCommand>(); }
+std::unique_ptr<Command> makePlanCommand() {
+  return std::make_unique<PlanCommand>();
+}
 
 }  // namespace mamp::cli

@@ -38,14 +38,16 @@ class PlannersCommand : public Command {
         std::cout << entry.name << "\n";
         continue;
       }
-      std::cout << entry.name << (entry.anytime ? "  [anytime: stopped at first solution in mamp]" : "") << "\n  "
+      std::cout << entry.name
+                << (entry.anytime ? "  [anytime: stopped at first solution in mamp]" : "") << "\n  "
                 << entry.description << "\n";
       const auto planner = entry.make(si);
       std::map<std::string, std::string> values;
       planner->params().getParams(values);
       for (const auto& [key, value] : values) {
         const std::string range = planner->params()[key].getRangeSuggestion();
-        std::cout << "    " << key << " = " << value << (range.empty() ? "" : "   (" + range + ")") << "\n";
+        std::cout << "    " << key << " = " << value << (range.empty() ? "" : "   (" + range + ")")
+                  << "\n";
       }
     }
     return kSuccess;
@@ -57,6 +59,8 @@ class PlannersCommand : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> makePlannersCommand() { return std::make_unique<PlannersCommand>(); }
+std::unique_ptr<Command> makePlannersCommand() {
+  return std::make_unique<PlannersCommand>();
+}
 
 }  // namespace mamp::cli

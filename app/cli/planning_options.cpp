@@ -6,15 +6,18 @@
 namespace mamp::cli {
 
 void PlanningOptions::addTo(CLI::App& app) {
-  app.add_option("--config", configFile, "Planner configuration file (YAML; overrides the scene's planning block)");
-  app.add_option("--seed", seed, "Random seed for the sampling planners")->check(CLI::Range(1u, 0xffffffffu));
+  app.add_option("--config", configFile,
+                 "Planner configuration file (YAML; overrides the scene's planning block)");
+  app.add_option("--seed", seed, "Random seed for the sampling planners")
+      ->check(CLI::Range(1u, 0xffffffffu));
   app.add_option("--time-limit", timeLimit, "Seconds per path query")->check(CLI::PositiveNumber);
   app.add_flag("-v,--verbose", verbose, "Show OMPL's log messages");
 }
 
 sequencing::PipelineConfig PlanningOptions::load(const Scene& scene) const {
   sequencing::PipelineConfig config;
-  sequencing::readPipelineConfig(YamlReader(scene.planning.sourceFile), scene.planning.node, config);
+  sequencing::readPipelineConfig(YamlReader(scene.planning.sourceFile), scene.planning.node,
+                                 config);
   if (!configFile.empty()) {
     const YamlReader reader(configFile);
     sequencing::readPipelineConfig(reader, reader.parseFile(), config);

@@ -36,12 +36,16 @@ class QueryCommand : public Command {
   void configure(CLI::App& app) override {
     scene_.addTo(app);
     planning_.addTo(app);
-    app.add_option("--object", object_, "The object to move from its initial pose to its goal")->required();
-    app.add_option("--planner", planner_, "Planner name (see `mamp planners`); default: the configuration's object_planner");
+    app.add_option("--object", object_, "The object to move from its initial pose to its goal")
+        ->required();
+    app.add_option(
+        "--planner", planner_,
+        "Planner name (see `mamp planners`); default: the configuration's object_planner");
     app.add_option("--param", params_, "Planner parameter key=value (repeatable)");
     app.add_option("--others", others_, "Where the other objects are: initial or goal")
         ->check(CLI::IsMember({"initial", "goal"}));
-    app.add_option("--runs", runs_, "Repeat the query and report medians")->check(CLI::Range(1, 10000));
+    app.add_option("--runs", runs_, "Repeat the query and report medians")
+        ->check(CLI::Range(1, 10000));
     app.add_option("-o,--output", output_, "Draw the path to this PNG or SVG file");
   }
 
@@ -49,7 +53,8 @@ class QueryCommand : public Command {
     const Scene scene = scene_.load();
     const planners::PlanningConfig config = planning_.load(scene).planning;
     planners::PlannerSpec spec = config.objectPlanner;
-    if (!planner_.empty()) spec = planners::PlannerSpec(planner_, planners::SourceLocation("--planner"));
+    if (!planner_.empty())
+      spec = planners::PlannerSpec(planner_, planners::SourceLocation("--planner"));
     for (const auto& p : params_) {
       const auto eq = p.find('=');
       if (eq == std::string::npos || eq == 0)
@@ -59,9 +64,12 @@ class QueryCommand : public Command {
     planners::validatePlannerSpec(spec);
 
     const int object = scene.objectIndex(object_);
-    if (object < 0) throw InputError("--object", 0, 0, "no object named '" + object_ + "' in " + scene_.path);
+    if (object < 0)
+      throw InputError("--object", 0, 0, "no object named '" + object_ + "' in " + scene_.path);
     const MovableObject& obj = scene.objects[object];
-    if (!obj.goal) throw InputError(scene_.path, 0, 0, "object '" + object_ + "' has no goal (set one with --goal)");
+    if (!obj.goal)
+      throw InputError(scene_.path, 0, 0,
+                       "object '" + object_ + "' has no goal (set one with --goal)");
 
     std::vector<ObjectPlacement> world;
     for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
@@ -69,8 +77,8 @@ class QueryCommand : public Command {
       const auto& o = scene.objects[i];
       world.push_back({i, others_ == "goal" && o.goal ? *o.goal : o.initial});
     }
-    auto geometry =
-        std::make_shared<const SceneGeometry>(scene, planners::resolvedClearance(config, scene.workspace));
+    auto geometry = std::make_shared<const SceneGeometry>(
+        scene, planners::resolvedClearance(config, scene.workspace));
     auto si = makeObjectSpaceInformation(geometry, object, world, {config.collisionStep});
     ob::ScopedState<> start(si), goal(si);
     setPose(start.get(), obj.initial);
@@ -80,7 +88,8 @@ class QueryCommand : public Command {
     planners::QueryOutcome last;
     int solved = 0;
     for (int r = 0; r < runs_; ++r) {
-      last = planners::solvePathQuery(si, start.get(), goal.get(), spec, {config.timeLimit, config.simplify, true});
+      last = planners::solvePathQuery(si, start.get(), goal.get(), spec,
+                                      {config.timeLimit, config.simplify, true});
       seconds.push_back(last.seconds);
       cells.push_back(static_cast<double>(last.expandedCells));
       vertices.push_back(static_cast<double>(last.graphVertices));
@@ -91,12 +100,15 @@ class QueryCommand : public Command {
       }
     }
     std::cout << std::fixed << std::setprecision(4);
-    std::cout << "query    " << obj.name << " (others at " << others_ << ") with " << spec.describe() << "\n"
+    std::cout << "query    " << obj.name << " (others at " << others_ << ") with "
+              << spec.describe() << "\n"
               << "status   " << planners::describeOutcome(last) << "\n";
-    if (runs_ > 1) std::cout << "solved   " << solved << " of " << runs_ << " runs (medians below)\n";
+    if (runs_ > 1)
+      std::cout << "solved   " << solved << " of " << runs_ << " runs (medians below)\n";
     std::cout << "time     " << median(seconds) * 1000.0 << " ms\n";
     if (!lengths.empty())
-      std::cout << "length   raw " << median(rawLengths) << ", simplified " << median(lengths) << "\n";
+      std::cout << "length   raw " << median(rawLengths) << ", simplified " << median(lengths)
+                << "\n";
     std::cout << "expanded " << static_cast<long long>(median(cells)) << " cells, graph "
               << static_cast<long long>(median(vertices)) << " vertices\n";
 
@@ -110,7 +122,8 @@ class QueryCommand : public Command {
     render::Canvas canvas(scene.workspace, render::defaultScale(scene), output_);
     render::paintWorkspace(canvas, scene);
     render::paintObstacles(canvas, scene);
-    for (const auto& placed : world) render::paintObject(canvas, scene.objects[placed.object], placed.pose);
+    for (const auto& placed : world)
+      render::paintObject(canvas, scene.objects[placed.object], placed.pose);
     const MovableObject& obj = scene.objects[object];
     render::paintGoal(canvas, obj, *obj.goal);
     if (outcome.solved) {
@@ -123,7 +136,9 @@ class QueryCommand : public Command {
         render::paintObject(canvas, obj, poseOf(states[i]), false);
     }
     render::paintObject(canvas, obj, obj.initial);
-    render::paintCaption(canvas, scene, obj.name + ": " + outcome.plannerName + ", " + planners::describeOutcome(outcome));
+    render::paintCaption(
+        canvas, scene,
+        obj.name + ": " + outcome.plannerName + ", " + planners::describeOutcome(outcome));
     canvas.finish();
     std::cout << "wrote    " << output_ << "\n";
   }
@@ -140,6 +155,8 @@ class QueryCommand : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> makeQueryCommand() { return std::make_unique<QueryCommand>(); }
+std::unique_ptr<Command> makeQueryCommand() {
+  return std::make_unique<QueryCommand>();
+}
 
 }  // namespace mamp::cli

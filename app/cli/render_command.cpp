@@ -23,7 +23,8 @@ class RenderCommand : public Command {
   void configure(CLI::App& app) override {
     scene_.addTo(app);
     app.add_option("-o,--output", output_, "Output file (.png or .svg)")->required();
-    app.add_option("--width", width_, "Approximate picture width in pixels")->check(CLI::Range(100, 10000));
+    app.add_option("--width", width_, "Approximate picture width in pixels")
+        ->check(CLI::Range(100, 10000));
     app.add_option("--plan", plan_, "Draw this plan (mamp-plan/1) as a sheet of snapshots");
     app.add_option("--panels", panels_, "Snapshots on the sheet")->check(CLI::Range(1, 60));
     app.add_option("--at", at_, "Draw the plan at this one time (seconds) instead of a sheet");
@@ -31,7 +32,8 @@ class RenderCommand : public Command {
   int run() override {
     const Scene scene = scene_.load();
     const std::optional<sequencing::Plan> plan =
-        plan_.empty() ? std::nullopt : std::optional<sequencing::Plan>(sequencing::readPlan(plan_, scene));
+        plan_.empty() ? std::nullopt
+                      : std::optional<sequencing::Plan>(sequencing::readPlan(plan_, scene));
     try {
       if (plan && at_ >= 0.0) {
         render::paintPlanFrame(scene, *plan, at_, output_);
@@ -64,6 +66,8 @@ class RenderCommand : public Command {
 
 }  // namespace
 
-std::unique_ptr<Command> makeRenderCommand() { return std::make_unique<RenderCommand>(); }
+std::unique_ptr<Command> makeRenderCommand() {
+  return std::make_unique<RenderCommand>();
+}
 
 }  // namespace mamp::cli

@@ -27,7 +27,8 @@ Scene SceneOptions::load() const {
       std::vector<std::string> names;
       for (const auto& o : scene.objects) names.push_back(o.name);
       const std::string near = nearestName(name, names);
-      fail("no object named '" + name + "' in " + path + (near.empty() ? "" : "; did you mean '" + near + "'?"));
+      fail("no object named '" + name + "' in " + path +
+           (near.empty() ? "" : "; did you mean '" + near + "'?"));
     }
     std::istringstream values(spec.substr(equals + 1));
     double v[3];

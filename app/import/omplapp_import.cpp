@@ -48,12 +48,10 @@ using BgRing = BgPolygon::ring_type;
 
 /// The shortest text that reads back as the same double ("55", "0.01", "-36.98").
 std::string formatNumber(double value) {
-  if (value == 0.0)
-    value = 0.0;  // no "-0"
+  if (value == 0.0) value = 0.0;  // no "-0"
   std::array<char, 64> buffer{};
   const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (error != std::errc())
-    return std::to_string(value);
+  if (error != std::errc()) return std::to_string(value);
   return std::string(buffer.data(), end);
 }
 
@@ -63,8 +61,7 @@ std::string formatPoint(const Vec2& p) {
 
 std::string trim(const std::string& text) {
   const auto begin = text.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos)
-    return "";
+  if (begin == std::string::npos) return "";
   const auto end = text.find_last_not_of(" \t\r\n");
   return text.substr(begin, end - begin + 1);
 }
@@ -91,8 +88,7 @@ CfgSections parseCfg(const std::string& file) {
         file, 0, 0,
         fs::exists(file, ec) ? "not a regular file" : "no such file (expected an OMPL.app .cfg)");
   std::ifstream in(file);
-  if (!in)
-    throw InputError(file, 0, 0, "cannot open the file for reading");
+  if (!in) throw InputError(file, 0, 0, "cannot open the file for reading");
   CfgSections sections;
   std::string section, raw;
   int lineNumber = 0;
@@ -100,8 +96,7 @@ CfgSections parseCfg(const std::string& file) {
     ++lineNumber;
     std::string line = raw.substr(0, raw.find('#'));
     line = trim(line);
-    if (line.empty() || line[0] == ';')
-      continue;
+    if (line.empty() || line[0] == ';') continue;
     if (line.front() == '[') {
       if (line.back() != ']' || line.size() < 3)
         throw InputError(file, lineNumber, 1,
@@ -133,8 +128,7 @@ class CfgReader {
 
   const CfgValue* find(const std::string& section, const std::string& key) const {
     const auto s = sections_.values.find(section);
-    if (s == sections_.values.end())
-      return nullptr;
+    if (s == sections_.values.end()) return nullptr;
     const auto k = s->second.find(key);
     return k == s->second.end() ? nullptr : &k->second;
   }
@@ -155,8 +149,7 @@ class CfgReader {
       std::vector<std::string> keys;
       if (const auto s = sections_.values.find(section); s != sections_.values.end())
         for (const auto& entry : s->second)
-          if (!known.count(entry.first))
-            keys.push_back(entry.first);
+          if (!known.count(entry.first)) keys.push_back(entry.first);
       const std::string near = nearestName(key, keys);
       throw InputError(file_, header->second, 1,
                        "missing key '" + key + "' in [" + section + "]" +
@@ -170,8 +163,7 @@ class CfgReader {
 
   double number(const CfgValue& value, const std::string& key) const {
     const char* begin = value.text.data();
-    if (value.text.size() > 1 && value.text[0] == '+')
-      ++begin;  // from_chars takes no '+'
+    if (value.text.size() > 1 && value.text[0] == '+') ++begin;  // from_chars takes no '+'
     const char* end = begin + value.text.size();
     double result = 0.0;
     const auto [stop, error] = std::from_chars(begin, end, result);
@@ -207,8 +199,7 @@ struct Affine {
     for (int row = 0; row < 3; ++row) {
       for (int col = 0; col < 4; ++col) {
         double v = col == 3 ? m[row * 4 + 3] : 0.0;
-        for (int k = 0; k < 3; ++k)
-          v += m[row * 4 + k] * o.m[k * 4 + col];
+        for (int k = 0; k < 3; ++k) v += m[row * 4 + k] * o.m[k * 4 + col];
         r.m[row * 4 + col] = v;
       }
     }
@@ -230,8 +221,7 @@ void collectTriangles(const aiScene& scene, const aiNode& node, const Affine& pa
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[i]];
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3)
-        continue;  // points and lines have no area
+      if (face.mNumIndices != 3) continue;  // points and lines have no area
       out.push_back({transform.projected(mesh.mVertices[face.mIndices[0]]),
                      transform.projected(mesh.mVertices[face.mIndices[1]]),
                      transform.projected(mesh.mVertices[face.mIndices[2]])});
@@ -280,8 +270,7 @@ class Grid {
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
   const double length2 = ab.squaredNorm();
-  if (length2 <= 0.0)
-    return (p - a).norm();
+  if (length2 <= 0.0) return (p - a).norm();
   const double t = std::clamp((p - a).dot(ab) / length2, 0.0, 1.0);
   return (p - (a + t * ab)).norm();
 }
@@ -311,27 +300,22 @@ std::vector<Vec2> dropCollinear(std::vector<Vec2> ring, double tolerance) {
 
 std::vector<Vec2> openRing(const BgRing& ring) {
   std::vector<Vec2> out;
-  for (const auto& p : ring)
-    out.emplace_back(p.x(), p.y());
-  if (out.size() > 1 && out.front() == out.back())
-    out.pop_back();
+  for (const auto& p : ring) out.emplace_back(p.x(), p.y());
+  if (out.size() > 1 && out.front() == out.back()) out.pop_back();
   return out;
 }
 
 BgRing closedRing(const std::vector<Vec2>& points) {
   BgRing ring;
-  for (const auto& p : points)
-    ring.emplace_back(p.x(), p.y());
-  if (!points.empty())
-    ring.emplace_back(points.front().x(), points.front().y());
+  for (const auto& p : points) ring.emplace_back(p.x(), p.y());
+  if (!points.empty()) ring.emplace_back(points.front().x(), points.front().y());
   return ring;
 }
 
 BgPolygon toBoost(const PolygonWithHoles& polygon) {
   BgPolygon out;
   out.outer() = closedRing(polygon.outer.vertices);
-  for (const auto& hole : polygon.holes)
-    out.inners().push_back(closedRing(hole.vertices));
+  for (const auto& hole : polygon.holes) out.inners().push_back(closedRing(hole.vertices));
   bg::correct(out);
   return out;
 }
@@ -339,8 +323,7 @@ BgPolygon toBoost(const PolygonWithHoles& polygon) {
 PolygonWithHoles fromBoost(const BgPolygon& polygon) {
   PolygonWithHoles out;
   out.outer.vertices = openRing(polygon.outer());
-  for (const auto& inner : polygon.inners())
-    out.holes.push_back(Polygon{openRing(inner)});
+  for (const auto& inner : polygon.inners()) out.holes.push_back(Polygon{openRing(inner)});
   return out;
 }
 
@@ -384,10 +367,8 @@ struct SweepEdge {
   int winding = 0;  // +1 when directed towards +x (the region is above it), -1 otherwise
 
   double yAt(double x) const {
-    if (x <= x0)
-      return y0;
-    if (x >= x1)
-      return y1;
+    if (x <= x0) return y0;
+    if (x >= x1) return y1;
     return y0 + (y1 - y0) * ((x - x0) / (x1 - x0));
   }
 };
@@ -397,8 +378,7 @@ using GridKey = std::pair<long long, long long>;
 /// The x of every proper crossing of two edges.
 std::vector<double> crossingXs(const std::vector<SweepEdge>& edges) {
   std::vector<std::size_t> order(edges.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
-    order[i] = i;
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return edges[a].x0 < edges[b].x0; });
   std::vector<double> xs;
@@ -407,13 +387,11 @@ std::vector<double> crossingXs(const std::vector<SweepEdge>& edges) {
     for (std::size_t j = i + 1; j < order.size() && edges[order[j]].x0 < a.x1; ++j) {
       const SweepEdge& b = edges[order[j]];
       const double lo = std::max(a.x0, b.x0), hi = std::min(a.x1, b.x1);
-      if (hi <= lo)
-        continue;
+      if (hi <= lo) continue;
       const double d0 = a.yAt(lo) - b.yAt(lo), d1 = a.yAt(hi) - b.yAt(hi);
       if ((d0 < 0.0 && d1 > 0.0) || (d0 > 0.0 && d1 < 0.0)) {
         const double x = lo + (hi - lo) * (d0 / (d0 - d1));
-        if (x > lo && x < hi)
-          xs.push_back(x);
+        if (x > lo && x < hi) xs.push_back(x);
       }
     }
   }
@@ -438,8 +416,7 @@ void splitAtRepeatedPoints(const std::vector<GridKey>& walk,
     }
     const std::size_t start = found->second;
     out.emplace_back(path.begin() + static_cast<std::ptrdiff_t>(start), path.end());
-    for (std::size_t i = start + 1; i < path.size(); ++i)
-      position.erase(path[i]);
+    for (std::size_t i = start + 1; i < path.size(); ++i) position.erase(path[i]);
     path.resize(start + 1);
   }
   out.push_back(std::move(path));
@@ -455,8 +432,7 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
   for (const auto& e : input) {
     xs.push_back(e.from.x());
     xs.push_back(e.to.x());
-    if (e.from.x() == e.to.x())
-      continue;  // vertical edges lie on slab lines
+    if (e.from.x() == e.to.x()) continue;  // vertical edges lie on slab lines
     SweepEdge s;
     const bool forward = e.from.x() < e.to.x();
     const Vec2& a = forward ? e.from : e.to;
@@ -474,14 +450,12 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   std::vector<double> cutLines(cuts);
   std::sort(cutLines.begin(), cutLines.end());
-  if (xs.size() < 2)
-    return {};
+  if (xs.size() < 2) return {};
 
   // Covered intervals per slab.
   const double tie = 1e-9 * size;
   std::vector<std::size_t> byStart(edges.size());
-  for (std::size_t i = 0; i < byStart.size(); ++i)
-    byStart[i] = i;
+  for (std::size_t i = 0; i < byStart.size(); ++i) byStart[i] = i;
   std::sort(byStart.begin(), byStart.end(),
             [&](std::size_t a, std::size_t b) { return edges[a].x0 < edges[b].x0; });
   std::vector<std::vector<CoveredInterval>> slabs(xs.size() - 1);
@@ -494,14 +468,12 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
                                 [&](std::size_t e) { return edges[e].x1 <= left; }),
                  active.end());
     while (next < byStart.size() && edges[byStart[next]].x0 <= left) {
-      if (edges[byStart[next]].x1 > left)
-        active.push_back(byStart[next]);
+      if (edges[byStart[next]].x1 > left) active.push_back(byStart[next]);
       ++next;
     }
     const double mid = 0.5 * (left + right);
     order.clear();
-    for (std::size_t e : active)
-      order.emplace_back(edges[e].yAt(mid), e);
+    for (std::size_t e : active) order.emplace_back(edges[e].yAt(mid), e);
     std::sort(order.begin(), order.end());
     int count = 0;
     std::size_t open = 0;
@@ -515,10 +487,8 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
       } while (m < order.size() && order[m].first - order[m - 1].first <= tie);
       const int before = count;
       count += sum;
-      if (before <= 0 && count > 0)
-        open = order[k].second;
-      if (before > 0 && count <= 0)
-        slabs[j].push_back({open, order[k].second});
+      if (before <= 0 && count > 0) open = order[k].second;
+      if (before > 0 && count <= 0) slabs[j].push_back({open, order[k].second});
       k = m;
     }
   }
@@ -532,8 +502,7 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
   std::vector<GraphEdge> graph;
   const auto addEdge = [&](double xa, double ya, double xb, double yb, bool alongCut = false) {
     const GridKey a{grid.index(xa), grid.index(ya)}, b{grid.index(xb), grid.index(yb)};
-    if (a == b)
-      return;
+    if (a == b) return;
     if (alongCut)
       graph.push_back({a, b});
     else if (a < b)
@@ -563,24 +532,18 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
         out.emplace_back(std::min(a, b), std::max(a, b));
       }
     };
-    if (i > 0)
-      collect(slabs[i - 1], leftSide);
-    if (i < slabs.size())
-      collect(slabs[i], rightSide);
-    if (leftSide.empty() && rightSide.empty())
-      continue;
+    if (i > 0) collect(slabs[i - 1], leftSide);
+    if (i < slabs.size()) collect(slabs[i], rightSide);
+    if (leftSide.empty() && rightSide.empty()) continue;
     const bool cut = std::binary_search(cutLines.begin(), cutLines.end(), x);
     ends.clear();
-    for (const auto& [a, b] : leftSide)
-      ends.insert(ends.end(), {a, b});
-    for (const auto& [a, b] : rightSide)
-      ends.insert(ends.end(), {a, b});
+    for (const auto& [a, b] : leftSide) ends.insert(ends.end(), {a, b});
+    for (const auto& [a, b] : rightSide) ends.insert(ends.end(), {a, b});
     std::sort(ends.begin(), ends.end());
     ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
     const auto covers = [](const std::vector<std::pair<double, double>>& side, double y) {
       for (const auto& [a, b] : side)
-        if (a <= y && y <= b)
-          return true;
+        if (a <= y && y <= b) return true;
       return false;
     };
     for (std::size_t k = 0; k + 1 < ends.size(); ++k) {
@@ -588,8 +551,7 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
       const bool inLeft = covers(leftSide, y), inRight = covers(rightSide, y);
       if (inLeft && (cut || !inRight))
         addEdge(x, ends[k], x, ends[k + 1], cut);  // region to the left
-      if (inRight && (cut || !inLeft))
-        addEdge(x, ends[k + 1], x, ends[k], cut);  // to the right
+      if (inRight && (cut || !inLeft)) addEdge(x, ends[k + 1], x, ends[k], cut);  // to the right
     }
   }
 
@@ -600,16 +562,14 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
                                 : GraphEdge{ends2.second, ends2.first});
   }
   std::map<GridKey, std::vector<std::size_t>> outgoing;
-  for (std::size_t e = 0; e < graph.size(); ++e)
-    outgoing[graph[e].from].push_back(e);
+  for (std::size_t e = 0; e < graph.size(); ++e) outgoing[graph[e].from].push_back(e);
   const auto direction = [](const GridKey& a, const GridKey& b) {
     return Vec2(static_cast<double>(b.first - a.first), static_cast<double>(b.second - a.second));
   };
   std::vector<bool> used(graph.size(), false);
   std::vector<std::vector<GridKey>> walks;
   for (std::size_t start = 0; start < graph.size(); ++start) {
-    if (used[start])
-      continue;
+    if (used[start]) continue;
     used[start] = true;
     std::vector<GridKey> walk{graph[start].from};
     std::size_t current = start;
@@ -630,12 +590,9 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
         }
       };
       for (std::size_t e : outgoing[at])
-        if (!used[e])
-          consider(e);
-      if (at == graph[start].from)
-        consider(start);
-      if (!best)
-        break;  // unbalanced (cannot happen on a consistent boundary)
+        if (!used[e]) consider(e);
+      if (at == graph[start].from) consider(start);
+      if (!best) break;  // unbalanced (cannot happen on a consistent boundary)
       if (*best == start) {
         closed = true;
         break;
@@ -644,8 +601,7 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
       walk.push_back(at);
       current = *best;
     }
-    if (closed)
-      walks.push_back(std::move(walk));
+    if (closed) walks.push_back(std::move(walk));
   }
 
   std::vector<std::vector<Vec2>> rings;
@@ -653,13 +609,10 @@ std::vector<std::vector<Vec2>> regionRings(const std::vector<DirectedEdge>& inpu
     std::vector<std::vector<GridKey>> simple;
     splitAtRepeatedPoints(walk, simple);
     for (const auto& keys : simple) {
-      if (keys.size() < 3)
-        continue;
+      if (keys.size() < 3) continue;
       std::vector<Vec2> ring;
-      for (const auto& k : keys)
-        ring.emplace_back(grid.value(k.first), grid.value(k.second));
-      if (signedArea(Polygon{ring}) == 0.0)
-        continue;
+      for (const auto& k : keys) ring.emplace_back(grid.value(k.first), grid.value(k.second));
+      if (signedArea(Polygon{ring}) == 0.0) continue;
       rings.push_back(std::move(ring));
     }
   }
@@ -674,16 +627,14 @@ std::vector<PolygonWithHoles> assembleParts(const std::vector<std::vector<Vec2>>
   std::vector<Aabb2> bounds;
   for (const auto& ring : rings) {
     const Polygon polygon{ring};
-    if (signedArea(polygon) <= 0.0)
-      continue;
+    if (signedArea(polygon) <= 0.0) continue;
     parts.push_back({polygon, {}});
     areas.push_back(signedArea(polygon));
     bounds.push_back(boundingBox(polygon));
   }
   for (const auto& ring : rings) {
     const Polygon hole{ring};
-    if (signedArea(hole) >= 0.0)
-      continue;
+    if (signedArea(hole) >= 0.0) continue;
     std::size_t longest = 0;
     for (std::size_t i = 0; i < ring.size(); ++i)
       if ((ring[(i + 1) % ring.size()] - ring[i]).squaredNorm() >
@@ -692,13 +643,10 @@ std::vector<PolygonWithHoles> assembleParts(const std::vector<std::vector<Vec2>>
     const Vec2 probe = 0.5 * (ring[longest] + ring[(longest + 1) % ring.size()]);
     std::optional<std::size_t> owner;
     for (std::size_t p = 0; p < parts.size(); ++p) {
-      if (!bounds[p].contains(probe) || !containsPoint(parts[p].outer, probe))
-        continue;
-      if (!owner || areas[p] < areas[*owner])
-        owner = p;
+      if (!bounds[p].contains(probe) || !containsPoint(parts[p].outer, probe)) continue;
+      if (!owner || areas[p] < areas[*owner]) owner = p;
     }
-    if (owner)
-      parts[*owner].holes.push_back(hole);  // an orphan would be a numerical crumb
+    if (owner) parts[*owner].holes.push_back(hole);  // an orphan would be a numerical crumb
   }
   return parts;
 }
@@ -721,12 +669,10 @@ void addRingEdges(const std::vector<Vec2>& ring, bool counterClockwiseWanted,
 /// strictly inside its x range (it crosses the hole) and through none of its vertices.
 std::optional<double> cutThrough(const std::vector<Vec2>& hole, const Grid& grid) {
   std::vector<double> xs;
-  for (const auto& p : hole)
-    xs.push_back(p.x());
+  for (const auto& p : hole) xs.push_back(p.x());
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-  if (xs.size() < 2)
-    return std::nullopt;
+  if (xs.size() < 2) return std::nullopt;
   const std::size_t m = xs.size() / 2;
   const double mid = 0.5 * (xs[m - 1] + xs[m]);
   const double snapped = grid.snap(mid);
@@ -745,8 +691,7 @@ Vec2 graspPoint(const Polygon& polygon) {
   bg::correct(boost);
   const auto inside = [&](const Vec2& p) { return bg::within(BgPoint(p.x(), p.y()), boost); };
   const Vec2 c = centroid(polygon);
-  if (inside(c))
-    return c;
+  if (inside(c)) return c;
   std::optional<Vec2> best;
   const auto consider = [&](const Vec2& candidate) {
     if (inside(candidate) && (!best || (candidate - c).norm() < (*best - c).norm()))
@@ -759,8 +704,7 @@ Vec2 graspPoint(const Polygon& polygon) {
     for (std::size_t i = 0; i < n; ++i) {
       const Vec2& a = polygon.vertices[i];
       const Vec2& b = polygon.vertices[(i + 1) % n];
-      if ((a[other] > c[other]) == (b[other] > c[other]))
-        continue;
+      if ((a[other] > c[other]) == (b[other] > c[other])) continue;
       const double t = (c[other] - a[other]) / (b[other] - a[other]);
       crossings.push_back(a[axis] + t * (b[axis] - a[axis]));
     }
@@ -771,8 +715,7 @@ Vec2 graspPoint(const Polygon& polygon) {
       consider(mid);
     }
   }
-  if (best)
-    return *best;
+  if (best) return *best;
   // Otherwise the centroid of the polygon's largest triangle, which is inside it.
   Vec2 fallback = polygon.vertices.front();
   double largest = 0.0;
@@ -797,8 +740,7 @@ std::string describeBox(const Aabb2& box) {
 std::string quotedYaml(const std::string& text) {
   std::string out = "\"";
   for (char ch : text) {
-    if (ch == '"' || ch == '\\')
-      out += '\\';
+    if (ch == '"' || ch == '\\') out += '\\';
     out += ch;
   }
   return out + "\"";
@@ -807,8 +749,7 @@ std::string quotedYaml(const std::string& text) {
 void writePolygon(std::ostringstream& out, const Polygon& polygon, const std::string& indent) {
   out << "[";
   for (std::size_t i = 0; i < polygon.size(); ++i) {
-    if (i > 0)
-      out << ((i % 4 == 0) ? ",\n" + indent : ", ");
+    if (i > 0) out << ((i % 4 == 0) ? ",\n" + indent : ", ");
     out << formatPoint(polygon.vertices[i]);
   }
   out << "]";
@@ -873,8 +814,7 @@ double MeshFootprint::area() const {
   double total = 0.0;
   for (const auto& part : parts) {
     total += std::abs(signedArea(part.outer));
-    for (const auto& hole : part.holes)
-      total -= std::abs(signedArea(hole));
+    for (const auto& hole : part.holes) total -= std::abs(signedArea(hole));
   }
   return total;
 }
@@ -899,10 +839,8 @@ MeshFootprint projectMesh(const std::string& meshFile, const std::string& errorF
   MeshFootprint footprint;
   Aabb2 rawBounds;
   for (const auto& t : raw)
-    for (const auto& v : t)
-      rawBounds.expand(v);
-  if (raw.empty() || rawBounds.empty())
-    throw InputError(file, line, 0, what + " has no triangles");
+    for (const auto& v : t) rawBounds.expand(v);
+  if (raw.empty() || rawBounds.empty()) throw InputError(file, line, 0, what + " has no triangles");
   const double size = footprintSize(rawBounds);
   if (!std::isfinite(size) || size <= 0.0)
     throw InputError(file, line, 0,
@@ -928,8 +866,7 @@ MeshFootprint projectMesh(const std::string& meshFile, const std::string& errorF
     });
     const std::array<double, 6> key{sorted[0].x(), sorted[0].y(), sorted[1].x(),
                                     sorted[1].y(), sorted[2].x(), sorted[2].y()};
-    if (seen.insert(key).second)
-      kept.push_back(s);
+    if (seen.insert(key).second) kept.push_back(s);
   }
   if (kept.empty())
     throw InputError(file, line, 0,
@@ -941,19 +878,15 @@ MeshFootprint projectMesh(const std::string& meshFile, const std::string& errorF
   std::vector<DirectedEdge> edges;
   edges.reserve(3 * kept.size());
   for (auto t : kept) {
-    if (cross(t[1] - t[0], t[2] - t[0]) < 0.0)
-      std::swap(t[1], t[2]);  // counter-clockwise
-    for (int i = 0; i < 3; ++i)
-      edges.push_back({t[i], t[(i + 1) % 3]});
+    if (cross(t[1] - t[0], t[2] - t[0]) < 0.0) std::swap(t[1], t[2]);  // counter-clockwise
+    for (int i = 0; i < 3; ++i) edges.push_back({t[i], t[(i + 1) % 3]});
   }
   const double tolerance = 1e-6 * size;
   for (const auto& part : assembleParts(regionRings(edges, {}, grid, size))) {
     const BgPolygon simplified = withoutCollinear(toBoost(part), tolerance);
-    if (std::abs(bg::area(simplified)) <= grid.step() * size)
-      continue;  // a crumb
+    if (std::abs(bg::area(simplified)) <= grid.step() * size) continue;  // a crumb
     footprint.parts.push_back(fromBoost(simplified));
-    for (const auto& v : footprint.parts.back().outer.vertices)
-      footprint.bounds.expand(v);
+    for (const auto& v : footprint.parts.back().outer.vertices) footprint.bounds.expand(v);
   }
   if (footprint.parts.empty())
     throw InputError(file, line, 0, what + " has no footprint in the x-y plane");
@@ -961,8 +894,7 @@ MeshFootprint projectMesh(const std::string& meshFile, const std::string& errorF
 }
 
 std::vector<Polygon> splitHoles(const PolygonWithHoles& polygon) {
-  if (polygon.holes.empty())
-    return {polygon.outer};
+  if (polygon.holes.empty()) return {polygon.outer};
   const Aabb2 bounds = boundingBox(polygon.outer);
   const double size = footprintSize(bounds);
   const Grid grid(size);
@@ -971,8 +903,7 @@ std::vector<Polygon> splitHoles(const PolygonWithHoles& polygon) {
   std::vector<double> cuts;
   for (const auto& hole : polygon.holes) {
     addRingEdges(hole.vertices, false, edges);
-    if (auto cut = cutThrough(hole.vertices, grid))
-      cuts.push_back(*cut);
+    if (auto cut = cutThrough(hole.vertices, grid)) cuts.push_back(*cut);
   }
   // One round suffices (every hole is crossed by its cut); a ring still clockwise after it
   // would come from a hole pinched against a cut, and gets a cut of its own.
@@ -990,8 +921,7 @@ std::vector<Polygon> splitHoles(const PolygonWithHoles& polygon) {
         }
       }
     }
-    if (!again)
-      return pieces;
+    if (!again) return pieces;
   }
 }
 
@@ -999,8 +929,7 @@ std::string sceneToYaml(const Scene& scene, const std::string& comment) {
   std::ostringstream out;
   if (!comment.empty()) {
     std::istringstream lines(comment);
-    for (std::string line; std::getline(lines, line);)
-      out << "# " << line << "\n";
+    for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   }
   out << "name: " << quotedYaml(scene.name) << "\n";
   out << "workspace: {min: " << formatPoint(scene.workspace.min)
@@ -1024,8 +953,7 @@ std::string sceneToYaml(const Scene& scene, const std::string& comment) {
     for (std::size_t i = 0; i < object.grasps.size(); ++i)
       out << (i ? ", " : "") << formatPoint(object.grasps[i]);
     out << "]\n    initial: " << formatPose(object.initial) << "\n";
-    if (object.goal)
-      out << "    goal: " << formatPose(*object.goal) << "\n";
+    if (object.goal) out << "    goal: " << formatPose(*object.goal) << "\n";
   }
   if (scene.planning.node && scene.planning.node.IsMap() && scene.planning.node.size() > 0) {
     YAML::Emitter emitter;
@@ -1056,8 +984,7 @@ ImportResult importOmplApp(const std::string& cfgFile, const std::string& output
   for (const auto& part : world.parts) {
     for (const auto& piece : splitHoles(part)) {
       Polygon candidate = piece;
-      for (auto& v : candidate.vertices)
-        v = worldGrid.snap(v);
+      for (auto& v : candidate.vertices) v = worldGrid.snap(v);
       candidate.vertices = dropCollinear(candidate.vertices, 1e-6 * worldSize);
       if (exact::polygonDefect(candidate))
         candidate.vertices = dropCollinear(piece.vertices, 1e-6 * worldSize);
@@ -1096,14 +1023,11 @@ ImportResult importOmplApp(const std::string& cfgFile, const std::string& output
   // The robot: one simple polygon in its mesh frame.
   MovableObject object;
   object.name = fs::path(problem.robotMesh).stem().string();
-  if (object.name.empty())
-    object.name = "robot";
+  if (object.name.empty()) object.name = "robot";
   for (const auto& obstacle : scene.obstacles)
-    if (obstacle.name == object.name)
-      object.name += "_robot";
+    if (obstacle.name == object.name) object.name += "_robot";
   std::size_t holes = 0;
-  for (const auto& part : robot.parts)
-    holes += part.holes.size();
+  for (const auto& part : robot.parts) holes += part.holes.size();
   if (robot.parts.size() == 1) {
     object.polygon = robot.parts.front().outer;
     if (holes > 0)
@@ -1113,8 +1037,7 @@ ImportResult importOmplApp(const std::string& cfgFile, const std::string& output
   } else {
     BgMultiPoint points;
     for (const auto& part : robot.parts)
-      for (const auto& v : part.outer.vertices)
-        points.push_back(BgPoint(v.x(), v.y()));
+      for (const auto& v : part.outer.vertices) points.push_back(BgPoint(v.x(), v.y()));
     BgPolygon hull;
     bg::convex_hull(points, hull);
     object.polygon.vertices =
@@ -1176,12 +1099,10 @@ ImportResult importOmplApp(const std::string& cfgFile, const std::string& output
                                        "; robot: " + problem.robotMesh + ".");
   {
     std::ofstream out(outputFile, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(outputFile, 0, 0, "cannot open the output file for writing");
+    if (!out) throw InputError(outputFile, 0, 0, "cannot open the output file for writing");
     out << result.yaml;
     out.close();
-    if (!out)
-      throw InputError(outputFile, 0, 0, "cannot write the output file");
+    if (!out) throw InputError(outputFile, 0, 0, "cannot write the output file");
   }
   try {
     result.scene = loadScene(outputFile);

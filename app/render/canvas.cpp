@@ -10,7 +10,8 @@ namespace {
 constexpr double kMarginPixels = 24.0;
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 }  // namespace
 
@@ -23,7 +24,7 @@ Canvas::Canvas(const Aabb2& area, double pixelsPerUnit, const std::string& path)
                                                static_cast<int>(height));
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
     throw OutputFileError(path + ": cannot create the drawing surface: " +
-                             cairo_status_to_string(cairo_surface_status(surface_)));
+                          cairo_status_to_string(cairo_surface_status(surface_)));
   cr_ = cairo_create(surface_);
   cairo_set_source_rgb(cr_, 1, 1, 1);
   cairo_paint(cr_);
@@ -45,12 +46,13 @@ void Canvas::finish() {
   if (!svg_) {
     const cairo_status_t status = cairo_surface_write_to_png(surface_, path_.c_str());
     if (status != CAIRO_STATUS_SUCCESS)
-      throw OutputFileError(path_ + ": cannot write the PNG file: " + cairo_status_to_string(status));
+      throw OutputFileError(path_ +
+                            ": cannot write the PNG file: " + cairo_status_to_string(status));
   }
   cairo_surface_finish(surface_);
   if (cairo_surface_status(surface_) != CAIRO_STATUS_SUCCESS)
     throw OutputFileError(path_ + ": cannot write the file: " +
-                             cairo_status_to_string(cairo_surface_status(surface_)));
+                          cairo_status_to_string(cairo_surface_status(surface_)));
 }
 
 }  // namespace mamp::render

@@ -22,7 +22,9 @@ std::vector<double> snapshotTimes(const Plan& plan, int panels) {
   std::vector<double> times{0.0, plan.makespan};
   for (const auto& e : plan.events) times.push_back(e.t);
   std::sort(times.begin(), times.end());
-  times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }), times.end());
+  times.erase(
+      std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-6; }),
+      times.end());
   // Too many events: keep an even selection; too few: split the longest gaps.
   while (static_cast<int>(times.size()) > panels) {
     std::size_t shortest = 1;
@@ -34,7 +36,8 @@ std::vector<double> snapshotTimes(const Plan& plan, int panels) {
     std::size_t widest = 0;
     for (std::size_t i = 0; i + 1 < times.size(); ++i)
       if (times[i + 1] - times[i] > times[widest + 1] - times[widest]) widest = i;
-    times.insert(times.begin() + static_cast<std::ptrdiff_t>(widest) + 1, 0.5 * (times[widest] + times[widest + 1]));
+    times.insert(times.begin() + static_cast<std::ptrdiff_t>(widest) + 1,
+                 0.5 * (times[widest] + times[widest + 1]));
   }
   return times;
 }
@@ -45,7 +48,8 @@ std::string caption(const Scene& scene, const Plan& plan, double t, char letter)
     if (e.t <= t + 1e-9) last = &e;
   char buffer[160];
   std::snprintf(buffer, sizeof buffer, "(%c) t = %.1f s%s%s%s", letter, t, last ? "   last: " : "",
-                last ? toString(last->type) : "", last ? (" " + scene.objects[last->object].name).c_str() : "");
+                last ? toString(last->type) : "",
+                last ? (" " + scene.objects[last->object].name).c_str() : "");
   return buffer;
 }
 
@@ -54,7 +58,8 @@ void paintState(Canvas& canvas, const Scene& scene, const PlanFrame& frame) {
   paintObstacles(canvas, scene);
   for (const auto& object : scene.objects)
     if (object.goal) paintGoal(canvas, object, *object.goal);
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) paintObject(canvas, scene.objects[o], frame.objects[o]);
+  for (std::size_t o = 0; o < scene.objects.size(); ++o)
+    paintObject(canvas, scene.objects[o], frame.objects[o]);
   for (std::size_t a = 0; a < scene.arms.size(); ++a)
     paintArm(canvas, scene.arms[a], frame.arms[a], armColour(static_cast<int>(a)), false);
 }
@@ -68,7 +73,8 @@ void paintPlanSnapshots(const Scene& scene, const Plan& plan, const std::string&
   const int rows = (static_cast<int>(times.size()) + columns - 1) / columns;
   const double w = scene.workspace.width(), h = scene.workspace.height();
   const double gap = 0.12 * std::max(w, h);
-  Aabb2 sheet{scene.workspace.min, scene.workspace.min + Vec2(columns * (w + gap) - gap, rows * (h + gap) - gap)};
+  Aabb2 sheet{scene.workspace.min,
+              scene.workspace.min + Vec2(columns * (w + gap) - gap, rows * (h + gap) - gap)};
   Canvas canvas(sheet, options.panelPixels / w, path);
   for (std::size_t i = 0; i < times.size(); ++i) {
     const int row = static_cast<int>(i) / columns, column = static_cast<int>(i) % columns;

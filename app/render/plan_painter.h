@@ -20,6 +20,7 @@ void paintPlanSnapshots(const Scene& scene, const sequencing::Plan& plan, const 
                         const SnapshotOptions& options = {});
 
 /// One instant of the plan drawn alone (the frame at or just before `t`).
-void paintPlanFrame(const Scene& scene, const sequencing::Plan& plan, double t, const std::string& path);
+void paintPlanFrame(const Scene& scene, const sequencing::Plan& plan, double t,
+                    const std::string& path);
 
 }  // namespace mamp::render

@@ -15,7 +15,8 @@ void polygonPath(cairo_t* cr, const Polygon& polygon) {
 }
 
 /// Text drawn upright although the canvas has y pointing up.
-void label(Canvas& canvas, const Vec2& at, const std::string& text, double sizePx, const Rgb& colour) {
+void label(Canvas& canvas, const Vec2& at, const std::string& text, double sizePx,
+           const Rgb& colour) {
   cairo_t* cr = canvas.context();
   cairo_save(cr);
   cairo_move_to(cr, at.x(), at.y());
@@ -33,8 +34,11 @@ void label(Canvas& canvas, const Vec2& at, const std::string& text, double sizeP
 }  // namespace
 
 Rgb armColour(int arm) {
-  static const Rgb palette[] = {{0.10, 0.35, 0.80}, {0.80, 0.25, 0.10}, {0.10, 0.60, 0.25},
-                                {0.55, 0.20, 0.65}, {0.85, 0.55, 0.05}};
+  static const Rgb palette[] = {{0.10, 0.35, 0.80},
+                                {0.80, 0.25, 0.10},
+                                {0.10, 0.60, 0.25},
+                                {0.55, 0.20, 0.65},
+                                {0.85, 0.55, 0.05}};
   return palette[arm % 5];
 }
 
@@ -104,7 +108,8 @@ void paintGoal(Canvas& canvas, const MovableObject& object, const Pose2& goal) {
         {0.35, 0.35, 0.35});
 }
 
-void paintArm(Canvas& canvas, const Arm& arm, const ArmConfig& q, const Rgb& colour, bool withLabel) {
+void paintArm(Canvas& canvas, const Arm& arm, const ArmConfig& q, const Rgb& colour,
+              bool withLabel) {
   cairo_t* cr = canvas.context();
   const ArmPose pose = forwardKinematics(arm, q);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);

@@ -23,7 +23,8 @@ void paintObstacles(Canvas& canvas, const Scene& scene);
 void paintObject(Canvas& canvas, const MovableObject& object, const Pose2& pose, bool label = true);
 /// The object's goal as a dashed outline.
 void paintGoal(Canvas& canvas, const MovableObject& object, const Pose2& goal);
-void paintArm(Canvas& canvas, const Arm& arm, const ArmConfig& q, const Rgb& colour, bool label = true);
+void paintArm(Canvas& canvas, const Arm& arm, const ArmConfig& q, const Rgb& colour,
+              bool label = true);
 /// A polyline through the positions, e.g. an object's path.
 void paintTrace(Canvas& canvas, const std::vector<Vec2>& points, const Rgb& colour);
 void paintCaption(Canvas& canvas, const Scene& scene, const std::string& text);

@@ -30,13 +30,14 @@ using micro::kPoolSize;
 
 using micro::koga;
 
-int objectIndex(const std::string& name) { return micro::kogaObject(name); }
+int objectIndex(const std::string& name) {
+  return micro::kogaObject(name);
+}
 
 int obstacleIndex(const std::string& name) {
   const auto& obstacles = koga()->scene().obstacles;
   for (std::size_t i = 0; i < obstacles.size(); ++i)
-    if (obstacles[i].name == name)
-      return static_cast<int>(i);
+    if (obstacles[i].name == name) return static_cast<int>(i);
   throw std::runtime_error("koga1992 has no obstacle " + name);
 }
 
@@ -45,8 +46,7 @@ std::vector<ObjectPlacement> othersAtInitial(int object) {
   std::vector<ObjectPlacement> world;
   const auto& objects = koga()->scene().objects;
   for (int i = 0; i < static_cast<int>(objects.size()); ++i)
-    if (i != object)
-      world.push_back({i, objects[i].initial});
+    if (i != object) world.push_back({i, objects[i].initial});
   return world;
 }
 
@@ -74,8 +74,7 @@ std::vector<Pose2> nearContactPoses(const CollisionShape& body, const CollisionS
       const Vec2 p = inside + t * ray;
       return Pose2{p.x(), p.y(), theta};
     };
-    if (!shapesCollide(body, at(0.0), obstacle, Pose2{}))
-      continue;  // body origin outside itself
+    if (!shapesCollide(body, at(0.0), obstacle, Pose2{})) continue;  // body origin outside itself
     double lo = 0.0, hi = far;
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (lo + hi);
@@ -89,8 +88,7 @@ std::vector<Pose2> nearContactPoses(const CollisionShape& body, const CollisionS
 template <typename Query>
 double hitFraction(const std::vector<Pose2>& poses, Query query) {
   std::size_t hits = 0;
-  for (const auto& pose : poses)
-    hits += query(pose) ? 1 : 0;
+  for (const auto& pose : poses) hits += query(pose) ? 1 : 0;
   return static_cast<double>(hits) / static_cast<double>(poses.size());
 }
 
@@ -192,8 +190,7 @@ void BM_CapsulesCollide(benchmark::State& state, CapsuleGap gap) {
   }
   state.SetItemsProcessed(state.iterations());
   std::size_t hits = 0;
-  for (std::size_t k = 0; k < kPoolSize; ++k)
-    hits += capsulesCollide(as[k], bs[k]) ? 1 : 0;
+  for (std::size_t k = 0; k < kPoolSize; ++k) hits += capsulesCollide(as[k], bs[k]) ? 1 : 0;
   state.counters["hit_fraction"] = static_cast<double>(hits) / kPoolSize;
   state.counters["box_overlap_fraction"] = static_cast<double>(boxOverlaps) / kPoolSize;
 }
@@ -212,8 +209,7 @@ std::vector<Pose2> placementPoses(int object, bool validOnly, unsigned seed) {
   while (poses.size() < kPoolSize) {
     const Pose2 pose{uniform(rng, workspace.min.x(), workspace.max.x()),
                      uniform(rng, workspace.min.y(), workspace.max.y()), uniform(rng, -kPi, kPi)};
-    if (!validOnly || geometry.objectPlacementFree(object, pose, world))
-      poses.push_back(pose);
+    if (!validOnly || geometry.objectPlacementFree(object, pose, world)) poses.push_back(pose);
   }
   return poses;
 }
@@ -259,11 +255,9 @@ void BM_SpaceInformationIsValid(benchmark::State& state, const char* objectName,
   }
   state.SetItemsProcessed(state.iterations());
   std::size_t valid = 0;
-  for (const auto* s : states)
-    valid += si->isValid(s) ? 1 : 0;
+  for (const auto* s : states) valid += si->isValid(s) ? 1 : 0;
   state.counters["valid_fraction"] = static_cast<double>(valid) / kPoolSize;
-  for (auto* s : states)
-    si->freeState(s);
+  for (auto* s : states) si->freeState(s);
 }
 BENCHMARK_CAPTURE(BM_SpaceInformationIsValid, OBJ_1_valid, "OBJ_1", true);
 BENCHMARK_CAPTURE(BM_SpaceInformationIsValid, OBJ_2_valid, "OBJ_2", true);

@@ -74,16 +74,14 @@ std::vector<Pose2> freeObj2Poses() {
   const int object = scene.objectIndex("OBJ_2");
   std::vector<ObjectPlacement> world;
   for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
-    if (i != object)
-      world.push_back({i, scene.objects[i].initial});
+    if (i != object) world.push_back({i, scene.objects[i].initial});
   std::mt19937 rng(1992);
   std::vector<Pose2> poses;
   while (poses.size() < kPoolSize) {
     const Pose2 pose{uniform(rng, scene.workspace.min.x(), scene.workspace.max.x()),
                      uniform(rng, scene.workspace.min.y(), scene.workspace.max.y()),
                      uniform(rng, -kPi, kPi)};
-    if (geometry.objectPlacementFree(object, pose, world))
-      poses.push_back(pose);
+    if (geometry.objectPlacementFree(object, pose, world)) poses.push_back(pose);
   }
   return poses;
 }
@@ -126,8 +124,7 @@ void BM_IsGraspable(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
   std::size_t graspable = 0;
-  for (const auto& pose : poses)
-    graspable += isGraspable(geometry, object, pose, rest) ? 1 : 0;
+  for (const auto& pose : poses) graspable += isGraspable(geometry, object, pose, rest) ? 1 : 0;
   state.counters["graspable_fraction"] = static_cast<double>(graspable) / kPoolSize;
 }
 BENCHMARK(BM_IsGraspable);

@@ -14,8 +14,8 @@ constexpr std::size_t kPoolSize = 1024;  // a power of two: the index wraps with
 constexpr std::size_t kPoolMask = kPoolSize - 1;
 
 inline const SceneGeometryPtr& koga() {
-  static const SceneGeometryPtr geometry =
-      std::make_shared<SceneGeometry>(loadScene(std::string(MAMP_SOURCE_DIR) + "/scenes/koga1992.yaml"));
+  static const SceneGeometryPtr geometry = std::make_shared<SceneGeometry>(
+      loadScene(std::string(MAMP_SOURCE_DIR) + "/scenes/koga1992.yaml"));
   return geometry;
 }
 

@@ -40,8 +40,7 @@ const RigidBodyWorkspace& obj2Workspace() {
     const int object = scene.objectIndex("OBJ_2");
     RigidBodyWorkspace w;
     w.workspace = scene.workspace;
-    for (const auto& obstacle : scene.obstacles)
-      w.staticObstacles.push_back(obstacle.polygon);
+    for (const auto& obstacle : scene.obstacles) w.staticObstacles.push_back(obstacle.polygon);
     for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i)
       if (i != object)
         w.staticObstacles.push_back(transformed(scene.objects[i].polygon, *scene.objects[i].goal));
@@ -114,8 +113,7 @@ void BM_GridNf1Prepare(benchmark::State& state) {
   const auto never = ob::plannerNonTerminatingCondition();
   CellValidity warm(grid, *si);
   GridNf1Potential potential;
-  if (cached)
-    potential.prepare(grid, si, warm, goal.get(), never);
+  if (cached) potential.prepare(grid, si, warm, goal.get(), never);
   std::uint64_t checks = 0;
   for (auto _ : state) {
     if (cached) {

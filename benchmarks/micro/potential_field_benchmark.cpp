@@ -74,12 +74,9 @@ void runSolves(benchmark::State& state, const Query& q, const Resolution& resolu
   double potentialSeconds = 0.0, cells = 0.0;
   for (auto _ : state) {
     auto planner = std::make_shared<PotentialField>(q.si);
-    if (resolution.positionCells)
-      planner->setPositionCells(resolution.positionCells);
-    if (resolution.thetaCells)
-      planner->setThetaCells(resolution.thetaCells);
-    if (resolution.jointCells)
-      planner->setJointCells(resolution.jointCells);
+    if (resolution.positionCells) planner->setPositionCells(resolution.positionCells);
+    if (resolution.thetaCells) planner->setThetaCells(resolution.thetaCells);
+    if (resolution.jointCells) planner->setJointCells(resolution.jointCells);
     planner->setDirectConnection(false);
     auto pdef = std::make_shared<ob::ProblemDefinition>(q.si);
     pdef->setStartAndGoalStates(q.start->get(), q.goal->get());

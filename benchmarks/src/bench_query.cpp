@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <random>
 
 #include "mamp/bench/random_world.h"
 #include "mamp/core/arm_space.h"
@@ -22,7 +23,9 @@ std::string experimentName(std::string label) {
   return label;
 }
 
-[[noreturn]] void fail(const Suite& suite, const std::string& problem) { throw InputError(suite.file, 0, 0, problem); }
+[[noreturn]] void fail(const Suite& suite, const std::string& problem) {
+  throw InputError(suite.file, 0, 0, problem);
+}
 
 int objectNamed(const Suite& suite, const Scene& scene, const std::string& name) {
   const int index = scene.objectIndex(name);
@@ -31,13 +34,15 @@ int objectNamed(const Suite& suite, const Scene& scene, const std::string& name)
 }
 
 BenchQuery finish(BenchQuery q) {
-  if (!q.si->isValid(q.start->get())) throw InputError(q.label, 0, 0, "the query's start is invalid");
+  if (!q.si->isValid(q.start->get()))
+    throw InputError(q.label, 0, 0, "the query's start is invalid");
   if (!q.si->isValid(q.goal->get())) throw InputError(q.label, 0, 0, "the query's goal is invalid");
   q.experiment = experimentName(q.label);
   return q;
 }
 
-std::string objectLabel(const Scene& scene, int object, const std::vector<std::string>& atGoal, bool graspable) {
+std::string objectLabel(const Scene& scene, int object, const std::vector<std::string>& atGoal,
+                        bool graspable) {
   std::string label = scene.name + " " + scene.objects[object].name;
   if (!atGoal.empty()) {
     label += " |";
@@ -54,7 +59,8 @@ BenchQuery objectQuery(const Scene& scene, const std::string& label) {
   q.label = label;
   q.geometry = std::make_shared<const SceneGeometry>(scene);
   std::vector<ObjectPlacement> world;
-  for (int i = 1; i < static_cast<int>(scene.objects.size()); ++i) world.push_back({i, scene.objects[i].initial});
+  for (int i = 1; i < static_cast<int>(scene.objects.size()); ++i)
+    world.push_back({i, scene.objects[i].initial});
   q.si = makeObjectSpaceInformation(q.geometry, 0, world, {});
   q.start = std::make_shared<ob::ScopedState<>>(q.si);
   q.goal = std::make_shared<ob::ScopedState<>>(q.si);
@@ -69,11 +75,13 @@ BenchQuery buildQuery(const Suite& suite, const QuerySpec& spec) {
   q.geometry = std::make_shared<const SceneGeometry>(scene);
   if (spec.kind == QuerySpec::Kind::Object) {
     const int object = objectNamed(suite, scene, spec.object);
-    if (!scene.objects[object].goal) fail(suite, "object '" + spec.object + "' has no goal in " + spec.scene);
+    if (!scene.objects[object].goal)
+      fail(suite, "object '" + spec.object + "' has no goal in " + spec.scene);
     std::vector<ObjectPlacement> world;
     for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
       if (i == object) continue;
-      const bool placed = std::find(spec.atGoal.begin(), spec.atGoal.end(), scene.objects[i].name) != spec.atGoal.end();
+      const bool placed = std::find(spec.atGoal.begin(), spec.atGoal.end(),
+                                    scene.objects[i].name) != spec.atGoal.end();
       world.push_back({i, placed ? *scene.objects[i].goal : scene.objects[i].initial});
     }
     for (const auto& name : spec.atGoal) objectNamed(suite, scene, name);
@@ -93,7 +101,8 @@ BenchQuery buildQuery(const Suite& suite, const QuerySpec& spec) {
     q.goal = std::make_shared<ob::ScopedState<>>(q.si);
     setPose(q.start->get(), scene.objects[object].initial);
     setPose(q.goal->get(), *scene.objects[object].goal);
-    q.label = spec.label.empty() ? objectLabel(scene, object, spec.atGoal, spec.graspable) : spec.label;
+    q.label =
+        spec.label.empty() ? objectLabel(scene, object, spec.atGoal, spec.graspable) : spec.label;
     return finish(std::move(q));
   }
 
@@ -126,13 +135,55 @@ BenchQuery buildQuery(const Suite& suite, const QuerySpec& spec) {
       }
       if (found) break;
     }
-    if (!found) fail(suite, "arm '" + spec.arm + "' cannot grasp '" + spec.graspObject + "' at its " +
-                                (spec.graspAtGoal ? "goal" : "initial pose") + " with the other arms at rest");
+    if (!found)
+      fail(suite, "arm '" + spec.arm + "' cannot grasp '" + spec.graspObject + "' at its " +
+                      (spec.graspAtGoal ? "goal" : "initial pose") +
+                      " with the other arms at rest");
     goalText = "grasp " + spec.graspObject + (spec.graspAtGoal ? " at goal" : " at initial");
   }
-  q.label = spec.label.empty() ? scene.name + " " + spec.arm + " " + (spec.armStart ? "given" : "rest") + " to " + goalText
+  q.label = spec.label.empty() ? scene.name + " " + spec.arm + " " +
+                                     (spec.armStart ? "given" : "rest") + " to " + goalText
                                : spec.label;
   return finish(std::move(q));
+}
+
+std::vector<BenchQuery> randomArmQueries(const Suite& suite, const RandomArmQueries& spec) {
+  const Scene scene = loadScene(resolvePath(suite, spec.scene));
+  const int arm = scene.armIndex(spec.arm);
+  if (arm < 0) fail(suite, "scene " + spec.scene + " has no arm named '" + spec.arm + "'");
+  auto geometry = std::make_shared<const SceneGeometry>(scene);
+  std::mt19937 rng(spec.seed);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  const auto randomConfig = [&] { return ArmConfig{angle(rng), angle(rng), angle(rng)}; };
+  std::vector<BenchQuery> queries;
+  for (int attempt = 0; static_cast<int>(queries.size()) < spec.count && attempt < 100000; ++attempt) {
+    // The other arms somewhere free of each other, the moving arm's start and goal free of them,
+    // and the straight motion between those blocked.
+    std::vector<ArmConfig> arms = geometry->restConfigs();
+    bool free = true;
+    for (int other = 0; other < static_cast<int>(arms.size()) && free; ++other) {
+      if (other == arm) continue;
+      arms[other] = randomConfig();
+      free = geometry->firstArmHit(other, arms[other], arms) < 0;
+    }
+    if (!free) continue;
+    BenchQuery q;
+    q.geometry = geometry;
+    q.si = makeArmSpaceInformation(geometry, arm, arms, {});
+    q.start = std::make_shared<ob::ScopedState<>>(q.si);
+    q.goal = std::make_shared<ob::ScopedState<>>(q.si);
+    setArmConfig(q.start->get(), randomConfig());
+    setArmConfig(q.goal->get(), randomConfig());
+    if (!q.si->isValid(q.start->get()) || !q.si->isValid(q.goal->get()) ||
+        q.si->checkMotion(q.start->get(), q.goal->get()))
+      continue;
+    q.label = scene.name + " " + spec.arm + " random transit " + std::to_string(queries.size() + 1) + " (seed " +
+              std::to_string(spec.seed) + ")";
+    queries.push_back(finish(std::move(q)));
+  }
+  if (static_cast<int>(queries.size()) < spec.count)
+    fail(suite, "could not draw " + std::to_string(spec.count) + " blocked transit queries for " + spec.arm);
+  return queries;
 }
 
 std::vector<BenchQuery> buildQueries(const Suite& suite, const std::string& omplappDir) {
@@ -143,6 +194,8 @@ std::vector<BenchQuery> buildQueries(const Suite& suite, const std::string& ompl
     queries.push_back(objectQuery(randomWorld(seed, suite.randomWorlds.obstacles),
                                   "random world " + std::to_string(seed) + " ROD"));
   }
+  for (const auto& spec : suite.randomArmQueries)
+    for (auto& q : randomArmQueries(suite, spec)) queries.push_back(std::move(q));
   (void)omplappDir;  // OMPL.app problems are added by the caller that links the importer
   return queries;
 }

@@ -47,9 +47,12 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   r.length = r.solved ? number(run, "solution length REAL") : 0.0;
   r.simplifiedLength = r.solved ? number(run, "simplified solution length REAL") : 0.0;
   if (r.solved && r.simplifiedLength <= 0.0) r.simplifiedLength = r.length;
-  r.graph = run.count("expanded cells INTEGER") ? number(run, "expanded cells INTEGER") : number(run, "graph states INTEGER");
+  r.graph = run.count("expanded cells INTEGER") ? number(run, "expanded cells INTEGER")
+                                                : number(run, "graph states INTEGER");
   r.potentialSeconds = number(run, "nf1 time REAL");
-  r.status = r.provedInfeasible ? "proved infeasible" : ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(status)).asString();
+  r.status = r.provedInfeasible
+                 ? "proved infeasible"
+                 : ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(status)).asString();
   return r;
 }
 
@@ -68,7 +71,8 @@ std::pair<int, int> parseShard(const std::string& text) {
   } catch (const std::exception&) {
     throw InputError("--shard", 0, 0, "'" + text + "': expected k/N, e.g. 2/8");
   }
-  if (n < 1 || k < 1 || k > n) throw InputError("--shard", 0, 0, "'" + text + "': need 1 <= k <= N");
+  if (n < 1 || k < 1 || k > n)
+    throw InputError("--shard", 0, 0, "'" + text + "': need 1 <= k <= N");
   return {k - 1, n};
 }
 
@@ -91,9 +95,11 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   results.timeLimit = timeLimit;
   results.seed = suite.seed;
   if (options.shardCount > 1)
-    results.shard = std::to_string(options.shardIndex + 1) + "/" + std::to_string(options.shardCount);
+    results.shard =
+        std::to_string(options.shardIndex + 1) + "/" + std::to_string(options.shardCount);
 
-  ProgressBar progress(mine.size() * suite.planners.size() * static_cast<std::size_t>(runs), options.progress);
+  ProgressBar progress(mine.size() * suite.planners.size() * static_cast<std::size_t>(runs),
+                       options.progress);
   std::filesystem::create_directories(options.outputDir);
   for (std::size_t index : mine) {
     BenchQuery& query = queries[index];
@@ -108,7 +114,24 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
     }
     ot::Benchmark benchmark(setup, query.experiment);
     std::vector<ob::PlannerPtr> planners;
-    for (const auto& p : suite.planners) {
+    std::vector<std::string> unsupported(suite.planners.size());
+    for (std::size_t i = 0; i < suite.planners.size(); ++i) {
+      const auto& p = suite.planners[i];
+      // Some planners refuse some spaces at setup (BIT*'s informed sampler wants RealVector, SE(2)
+      // or SE(3), not an arm's SO(2) joints): such a planner is reported, not run.
+      try {
+        ob::PlannerPtr trial = planners::createPlanner(p.spec, query.si);
+        trial->setProblemDefinition(setup.getProblemDefinition());
+        trial->setup();
+      } catch (const InputError&) {
+        throw;
+      } catch (const std::exception& e) {
+        unsupported[i] = e.what();
+        planners.push_back(nullptr);
+        for (std::size_t r = 0; r < static_cast<std::size_t>(runs); ++r)
+          progress.step(query.experiment);
+        continue;
+      }
       ob::PlannerPtr planner = planners::createPlanner(p.spec, query.si);
       planner->setName(plannerName(p.label));
       if (suite.firstSolution && planner->params().hasParam("stop_on_each_solution_improvement"))
@@ -116,7 +139,9 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       benchmark.addPlanner(planner);
       planners.push_back(planner);
     }
-    benchmark.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.step(query.experiment + " " + planner->getName()); });
+    benchmark.setPreRunEvent([&](const ob::PlannerPtr& planner) {
+      progress.step(query.experiment + " " + planner->getName());
+    });
     benchmark.setPostRunEvent([](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
       if (const auto* pf = dynamic_cast<const planners::PotentialField*>(planner.get())) {
         run["expanded cells INTEGER"] = std::to_string(pf->expandedCells());
@@ -126,21 +151,30 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       }
     });
     ot::Benchmark::Request request(timeLimit, suite.memoryLimit, static_cast<unsigned>(runs), 0.05,
-                                   /*displayProgress=*/false, /*saveConsoleOutput=*/false, suite.simplify);
+                                   /*displayProgress=*/false, /*saveConsoleOutput=*/false,
+                                   suite.simplify);
     benchmark.benchmark(request);
-    const std::string log = (std::filesystem::path(options.outputDir) / (query.experiment + ".log")).string();
+    const std::string log =
+        (std::filesystem::path(options.outputDir) / (query.experiment + ".log")).string();
     benchmark.saveResultsToFile(log.c_str());
 
     QueryResults qr{query.label, std::filesystem::path(log).filename().string(), {}};
     const auto& experiment = benchmark.getRecordedExperimentData();
+    std::size_t ran = 0;  // index among the planners the benchmark ran
     for (std::size_t p = 0; p < planners.size(); ++p) {
       PlannerResults pr;
       pr.label = suite.planners[p].label;
-      pr.plannerName = planners[p]->getName();
       const auto* entry = planners::findPlanner(suite.planners[p].spec.type);
       pr.anytime = entry && entry->anytime;
-      planners[p]->params().getParams(pr.params);
-      for (const auto& run : experiment.planners[p].runs) pr.runs.push_back(recordOf(run));
+      if (!planners[p]) {
+        pr.plannerName = pr.label;
+        pr.unsupported = unsupported[p];
+      } else {
+        pr.plannerName = planners[p]->getName();
+        planners[p]->params().getParams(pr.params);
+        for (const auto& run : experiment.planners[ran].runs) pr.runs.push_back(recordOf(run));
+        ++ran;
+      }
       qr.planners.push_back(std::move(pr));
     }
     results.queries.push_back(std::move(qr));

@@ -45,8 +45,7 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
   std::vector<Item> items;
   for (std::size_t s = 0; s < suite.scenes.size(); ++s)
     for (std::size_t c = 0; c < suite.setups.size(); ++c)
-      for (int r = 0; r < runs; ++r)
-        items.push_back({s, c, r});
+      for (int r = 0; r < runs; ++r) items.push_back({s, c, r});
   std::vector<Item> mine;
   for (std::size_t i = 0; i < items.size(); ++i)
     if (static_cast<int>(i % options.shardCount) == options.shardIndex) mine.push_back(items[i]);
@@ -89,7 +88,8 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
       std::map<std::string, int> events;
       for (const auto& e : result.plan->events) ++events[toString(e.type)];
       std::string sequence;
-      for (int o : result.sequence) sequence += (sequence.empty() ? "" : " ") + scene.objects[o].name;
+      for (int o : result.sequence)
+        sequence += (sequence.empty() ? "" : " ") + scene.objects[o].name;
       record["makespan"] = result.makespan;
       record["sequential_makespan"] = result.sequentialMakespan;
       record["sequence"] = sequence;

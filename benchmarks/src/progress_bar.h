@@ -9,16 +9,19 @@ namespace mamp::bench {
 
 class ProgressBar {
  public:
-  ProgressBar(std::size_t total, bool enabled) : total_(total), enabled_(enabled), begin_(std::chrono::steady_clock::now()) {}
+  ProgressBar(std::size_t total, bool enabled)
+      : total_(total), enabled_(enabled), begin_(std::chrono::steady_clock::now()) {}
 
   void step(const std::string& what) {
     ++done_;
     if (!enabled_) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin_).count();
     const int width = 30;
     const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %.0f s  %-40.40s", std::string(filled, '=').c_str(),
-                 std::string(width - filled, ' ').c_str(), done_, total_, elapsed, what.c_str());
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu runs, %.0f s  %-40.40s",
+                 std::string(filled, '=').c_str(), std::string(width - filled, ' ').c_str(), done_,
+                 total_, elapsed, what.c_str());
     if (done_ == total_) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }

@@ -22,10 +22,13 @@ Scene randomWorld(unsigned seed, int obstacles) {
   rod.initial = {1.5, 7.0, 0.0};
   rod.goal = Pose2{18.5, 7.0, kPi / 2};
   // Obstacles keep away from the start and the goal, so both stay valid.
-  const Polygon keepStart = transformed(Polygon{{{-1.6, -1.6}, {1.6, -1.6}, {1.6, 1.6}, {-1.6, 1.6}}}, rod.initial);
-  const Polygon keepGoal = transformed(Polygon{{{-1.6, -1.6}, {1.6, -1.6}, {1.6, 1.6}, {-1.6, 1.6}}}, *rod.goal);
+  const Polygon keepStart =
+      transformed(Polygon{{{-1.6, -1.6}, {1.6, -1.6}, {1.6, 1.6}, {-1.6, 1.6}}}, rod.initial);
+  const Polygon keepGoal =
+      transformed(Polygon{{{-1.6, -1.6}, {1.6, -1.6}, {1.6, 1.6}, {-1.6, 1.6}}}, *rod.goal);
 
-  for (int placed = 0, attempts = 0; placed < obstacles && attempts < 100 * (obstacles + 1); ++attempts) {
+  for (int placed = 0, attempts = 0; placed < obstacles && attempts < 100 * (obstacles + 1);
+       ++attempts) {
     // A random convex polygon: points on an ellipse at sorted random angles.
     const int sides = 3 + static_cast<int>(unit(rng) * 5);
     const double rx = 0.5 + 1.8 * unit(rng), ry = 0.5 + 1.8 * unit(rng);
@@ -35,7 +38,8 @@ Scene randomWorld(unsigned seed, int obstacles) {
     for (int i = 0; i < sides; ++i) angles.push_back(kTwoPi * unit(rng));
     std::sort(angles.begin(), angles.end());
     Polygon polygon;
-    for (double a : angles) polygon.vertices.push_back(center + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), turn));
+    for (double a : angles)
+      polygon.vertices.push_back(center + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), turn));
     if (exact::polygonDefect(polygon) || exact::polygonsIntersect(polygon, keepStart) ||
         exact::polygonsIntersect(polygon, keepGoal))
       continue;

@@ -25,7 +25,9 @@ std::string fixed(double value, int digits) {
   return out.str();
 }
 
-std::string percent(double rate) { return fixed(100.0 * rate, 0) + " %"; }
+std::string percent(double rate) {
+  return fixed(100.0 * rate, 0) + " %";
+}
 
 void writeFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
@@ -38,7 +40,9 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-std::string python() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
+std::string python() {
+  return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
 
 const PlannerResults* find(const QueryResults& q, const std::string& label) {
   for (const auto& p : q.planners)
@@ -48,14 +52,14 @@ const PlannerResults* find(const QueryResults& q, const std::string& label) {
 
 }  // namespace
 
-double speedupOfPotentialField(const SuiteResults& results, const std::string& otherLabel, const std::string& pfLabel,
-                               bool timeToAnswer) {
+double speedupOfPotentialField(const SuiteResults& results, const std::string& otherLabel,
+                               const std::string& pfLabel, bool timeToAnswer) {
   double logSum = 0.0;
   int count = 0;
   for (const auto& q : results.queries) {
     const PlannerResults* pf = find(q, pfLabel);
     const PlannerResults* other = find(q, otherLabel);
-    if (!pf || !other) continue;
+    if (!pf || !other || !pf->unsupported.empty() || !other->unsupported.empty()) continue;
     const PlannerSummary a = summarize(*pf), b = summarize(*other);
     if (!timeToAnswer && (a.successRate < 0.5 || b.successRate < 0.5)) continue;
     if (a.medianSeconds <= 0.0 || b.medianSeconds <= 0.0) continue;
@@ -69,15 +73,21 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   std::ostringstream md;
   md << "# Benchmark `" << results.suite << "`\n\n"
      << "- runs per planner and query: " << results.runs << "; time limit " << results.timeLimit
-     << " s per run; seed " << results.seed << (results.shard.empty() ? "" : "; shard " + results.shard) << "\n"
+     << " s per run; seed " << results.seed
+     << (results.shard.empty() ? "" : "; shard " + results.shard) << "\n"
      << "- machine: " << std::thread::hardware_concurrency() << " hardware threads; OMPL "
      << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << "\n"
-     << "- every planner shares one SpaceInformation per query (same state space, validity checker and "
-        "collision step); OMPL planners run at their defaults (SelfConfig picks ranges) unless listed "
-        "below; anytime planners are stopped at their first solution (cost threshold infinity, and BIT*'s "
+     << "- every planner shares one SpaceInformation per query (same state space, validity checker "
+        "and "
+        "collision step); OMPL planners run at their defaults (SelfConfig picks ranges) unless "
+        "listed "
+        "below; anytime planners are stopped at their first solution (cost threshold infinity, and "
+        "BIT*'s "
         "stop_on_each_solution_improvement)\n"
-     << "- times include each planner's own precomputation (PF: its potential); 'solved' means an exact "
-        "solution; PotentialField's 'proved infeasible' means it expanded every reachable cell of its grid "
+     << "- times include each planner's own precomputation (PF: its potential); 'solved' means an "
+        "exact "
+        "solution; PotentialField's 'proved infeasible' means it expanded every reachable cell of "
+        "its grid "
         "(no path at that resolution), while sampling planners can only time out\n"
      << "- PRM checks for a solution in a second thread: its runs do not repeat exactly\n\n";
 
@@ -85,6 +95,7 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   if (!results.queries.empty()) {
     md << "## Planners\n\n| planner | anytime | parameters (after setup) |\n| --- | --- | --- |\n";
     for (const auto& p : results.queries.front().planners) {
+      if (!p.unsupported.empty()) continue;
       std::string params;
       for (const auto& [k, v] : p.params) params += (params.empty() ? "" : ", ") + k + "=" + v;
       md << "| " << p.label << " | " << (p.anytime ? "yes" : "no") << " | " << params << " |\n";
@@ -95,15 +106,21 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   md << "## Results per query\n\n";
   for (const auto& q : results.queries) {
     md << "### " << q.label << "\n\n"
-       << "| planner | solved | proved infeasible | median time (ms) | p90 time (ms) | median length | median "
+       << "| planner | solved | proved infeasible | median time (ms) | p90 time (ms) | median "
+          "length | median "
           "simplified length | median graph states / PF cells | median NF1 (ms) |\n"
        << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const auto& p : q.planners) {
+      if (!p.unsupported.empty()) {
+        md << "| " << p.label << " | not run: " << p.unsupported << " | | | | | | | |\n";
+        continue;
+      }
       const PlannerSummary s = summarize(p);
-      md << "| " << p.label << " | " << percent(s.successRate) << " | " << percent(s.provedInfeasibleRate) << " | "
-         << fixed(1000 * s.medianSeconds, 2) << " | " << fixed(1000 * s.p90Seconds, 2) << " | "
-         << fixed(s.medianLength, 2) << " | " << fixed(s.medianSimplifiedLength, 2) << " | "
-         << fixed(s.medianGraph, 0) << " | " << fixed(1000 * s.medianPotentialSeconds, 2) << " |\n";
+      md << "| " << p.label << " | " << percent(s.successRate) << " | "
+         << percent(s.provedInfeasibleRate) << " | " << fixed(1000 * s.medianSeconds, 2) << " | "
+         << fixed(1000 * s.p90Seconds, 2) << " | " << fixed(s.medianLength, 2) << " | "
+         << fixed(s.medianSimplifiedLength, 2) << " | " << fixed(s.medianGraph, 0) << " | "
+         << fixed(1000 * s.medianPotentialSeconds, 2) << " |\n";
     }
     md << "\n";
   }
@@ -112,13 +129,15 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   if (!results.queries.empty()) {
     std::string pfLabel;
     for (const auto& p : results.queries.front().planners)
-      if (p.plannerName.rfind("pf", 0) == 0 || p.label.rfind("pf", 0) == 0) pfLabel = pfLabel.empty() ? p.label : pfLabel;
+      if (p.plannerName.rfind("pf", 0) == 0 || p.label.rfind("pf", 0) == 0)
+        pfLabel = pfLabel.empty() ? p.label : pfLabel;
     bool infeasibleSuite = true;
     for (const auto& q : results.queries)
       for (const auto& p : q.planners)
         for (const auto& r : p.runs)
           if (r.solved) infeasibleSuite = false;
-    md << "## Summary\n\n| planner | queries solved in every run | mean success | median of median times (ms) | "
+    md << "## Summary\n\n| planner | queries solved in every run | mean success | median of median "
+          "times (ms) | "
        << (infeasibleSuite ? "time to answer / PF's" : "median time / PF's (both solved)") << " |\n"
        << "| --- | --- | --- | --- | --- |\n";
     for (const auto& first : results.queries.front().planners) {
@@ -127,19 +146,21 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
       std::vector<double> medians;
       for (const auto& q : results.queries) {
         const PlannerResults* p = find(q, first.label);
-        if (!p) continue;
+        if (!p || !p->unsupported.empty()) continue;
         const PlannerSummary s = summarize(*p);
         always += s.successRate >= 1.0;
         successSum += s.successRate;
         medians.push_back(s.medianSeconds);
       }
-      const double ratio = pfLabel.empty() ? std::nan("")
-                                           : speedupOfPotentialField(results, first.label, pfLabel, infeasibleSuite);
+      const double ratio =
+          pfLabel.empty() ? std::nan("")
+                          : speedupOfPotentialField(results, first.label, pfLabel, infeasibleSuite);
       md << "| " << first.label << " | " << always << " of " << results.queries.size() << " | "
          << percent(successSum / std::max<std::size_t>(1, results.queries.size())) << " | "
          << fixed(1000 * median(medians), 2) << " | " << fixed(ratio, 2) << " |\n";
     }
-    md << "\nA ratio above 1 means the planner took longer than PotentialField (geometric mean over the queries"
+    md << "\nA ratio above 1 means the planner took longer than PotentialField (geometric mean "
+          "over the queries"
        << (infeasibleSuite ? ")." : " both solve in at least half their runs).") << "\n";
   }
 
@@ -149,11 +170,23 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   return text;
 }
 
-std::string writePipelineReport(const std::string& suite, const nlohmann::json& records, const std::string& dir) {
+std::string writePipelineReport(const std::string& suite, const nlohmann::json& records,
+                                const std::string& dir) {
   std::ostringstream csv;
-  const std::vector<std::string> columns = {"scene", "config", "run", "seed", "outcome", "valid", "seconds",
-                                            "seconds_sequencing", "seconds_arm_planning", "seconds_parallelization",
-                                            "object_queries", "memo_hits", "arm_stage_attempts", "makespan",
+  const std::vector<std::string> columns = {"scene",
+                                            "config",
+                                            "run",
+                                            "seed",
+                                            "outcome",
+                                            "valid",
+                                            "seconds",
+                                            "seconds_sequencing",
+                                            "seconds_arm_planning",
+                                            "seconds_parallelization",
+                                            "object_queries",
+                                            "memo_hits",
+                                            "arm_stage_attempts",
+                                            "makespan",
                                             "sequential_makespan"};
   for (std::size_t i = 0; i < columns.size(); ++i) csv << (i ? "," : "") << columns[i];
   csv << ",handoffs,swaps,regrasps\n";
@@ -161,22 +194,27 @@ std::string writePipelineReport(const std::string& suite, const nlohmann::json& 
     for (std::size_t i = 0; i < columns.size(); ++i) {
       csv << (i ? "," : "");
       const auto& v = r.contains(columns[i]) ? r.at(columns[i]) : nlohmann::json();
-      if (v.is_string()) csv << v.get<std::string>();
-      else if (!v.is_null()) csv << v.dump();
+      if (v.is_string())
+        csv << v.get<std::string>();
+      else if (!v.is_null())
+        csv << v.dump();
     }
     const auto events = r.contains("events") ? r.at("events") : nlohmann::json::object();
-    csv << "," << events.value("handoff", 0) << "," << events.value("swap", 0) << "," << events.value("regrasp", 0)
-        << "\n";
+    csv << "," << events.value("handoff", 0) << "," << events.value("swap", 0) << ","
+        << events.value("regrasp", 0) << "\n";
   }
 
   // Medians per scene and configuration.
   std::map<std::pair<std::string, std::string>, std::vector<const nlohmann::json*>> groups;
-  for (const auto& r : records) groups[{r.at("scene").get<std::string>(), r.at("config").get<std::string>()}].push_back(&r);
+  for (const auto& r : records)
+    groups[{r.at("scene").get<std::string>(), r.at("config").get<std::string>()}].push_back(&r);
   std::ostringstream md;
   md << "# Pipeline benchmark `" << suite << "`\n\n"
-     << "Sequencing, arm planning and parallelization per planner configuration; every plan is checked by the "
+     << "Sequencing, arm planning and parallelization per planner configuration; every plan is "
+        "checked by the "
         "plan validator ('success' = a valid plan). Medians over runs.\n\n"
-     << "| scene | config | success | total (s) | sequencing (s) | arm planning (s) | parallelization (s) | object "
+     << "| scene | config | success | total (s) | sequencing (s) | arm planning (s) | "
+        "parallelization (s) | object "
         "queries | makespan (s) | sequential (s) | ratio | handoffs | swaps |\n"
      << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& [key, runs] : groups) {
@@ -197,10 +235,12 @@ std::string writePipelineReport(const std::string& suite, const nlohmann::json& 
       }
     }
     const double m = median(makespan), s = median(sequential);
-    md << "| " << key.first << " | " << key.second << " | " << ok << "/" << runs.size() << " | " << fixed(median(total), 3)
-       << " | " << fixed(median(seq), 3) << " | " << fixed(median(arm), 3) << " | " << fixed(median(par), 3) << " | "
-       << fixed(median(queries), 0) << " | " << fixed(m, 1) << " | " << fixed(s, 1) << " | " << fixed(m / s, 3) << " | "
-       << fixed(median(handoffs), 0) << " | " << fixed(median(swaps), 0) << " |\n";
+    md << "| " << key.first << " | " << key.second << " | " << ok << "/" << runs.size() << " | "
+       << fixed(median(total), 3) << " | " << fixed(median(seq), 3) << " | "
+       << fixed(median(arm), 3) << " | " << fixed(median(par), 3) << " | "
+       << fixed(median(queries), 0) << " | " << fixed(m, 1) << " | " << fixed(s, 1) << " | "
+       << fixed(m / s, 3) << " | " << fixed(median(handoffs), 0) << " | " << fixed(median(swaps), 0)
+       << " |\n";
   }
   const std::string text = md.str();
   writeFile(fs::path(dir) / "report.md", text);
@@ -219,10 +259,11 @@ bool buildPlannerArenaDatabase(const std::string& dir) {
   fs::remove(db);
   std::string command = "ompl_benchmark_statistics";
   for (const auto& log : logs) command += " " + shellQuote(log);
-  command += " -d " + shellQuote(db) + " > " + shellQuote((fs::path(dir) / "ompl_benchmark_statistics.out").string()) +
-             " 2>&1";
+  command += " -d " + shellQuote(db) + " > " +
+             shellQuote((fs::path(dir) / "ompl_benchmark_statistics.out").string()) + " 2>&1";
   if (std::system(command.c_str()) != 0 || !fs::exists(db)) {
-    std::fprintf(stderr, "mamp bench: ompl_benchmark_statistics failed (package ompl-demos); see %s\n",
+    std::fprintf(stderr,
+                 "mamp bench: ompl_benchmark_statistics failed (package ompl-demos); see %s\n",
                  (fs::path(dir) / "ompl_benchmark_statistics.out").c_str());
     return false;
   }
@@ -231,8 +272,8 @@ bool buildPlannerArenaDatabase(const std::string& dir) {
 
 bool drawPlots(const std::string& dir, const std::string& scriptPath) {
   if (!fs::exists(scriptPath)) return false;
-  const std::string command = python() + " " + shellQuote(scriptPath) + " " + shellQuote(dir) + " > " +
-                              shellQuote((fs::path(dir) / "plots.out").string()) + " 2>&1";
+  const std::string command = python() + " " + shellQuote(scriptPath) + " " + shellQuote(dir) +
+                              " > " + shellQuote((fs::path(dir) / "plots.out").string()) + " 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "mamp bench: plotting failed (python3-matplotlib); see %s\n",
                  (fs::path(dir) / "plots.out").c_str());

@@ -15,7 +15,9 @@ double quantile(std::vector<double> values, double p) {
   return values[below] + (position - below) * (values[above] - values[below]);
 }
 
-double median(std::vector<double> values) { return quantile(std::move(values), 0.5); }
+double median(std::vector<double> values) {
+  return quantile(std::move(values), 0.5);
+}
 
 PlannerSummary summarize(const PlannerResults& results) {
   PlannerSummary s;
@@ -62,13 +64,16 @@ nlohmann::json toJson(const SuiteResults& results) {
       planners.push_back({{"label", p.label},
                           {"planner", p.plannerName},
                           {"anytime", p.anytime},
+                          {"unsupported", p.unsupported},
                           {"params", p.params},
                           {"runs", runs}});
     }
     queries.push_back({{"label", q.label}, {"log", q.logFile}, {"planners", planners}});
   }
-  return {{"suite", results.suite}, {"kind", results.kind},   {"runs", results.runs}, {"time_limit", results.timeLimit},
-          {"seed", results.seed},   {"shard", results.shard}, {"queries", queries}};
+  return {{"suite", results.suite}, {"kind", results.kind},
+          {"runs", results.runs},   {"time_limit", results.timeLimit},
+          {"seed", results.seed},   {"shard", results.shard},
+          {"queries", queries}};
 }
 
 SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
@@ -86,12 +91,14 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
       planner.label = p.at("label").get<std::string>();
       planner.plannerName = p.at("planner").get<std::string>();
       planner.anytime = p.at("anytime").get<bool>();
+      planner.unsupported = p.value("unsupported", "");
       planner.params = p.at("params").get<std::map<std::string, std::string>>();
       for (const auto& r : p.at("runs"))
-        planner.runs.push_back({r.at("solved").get<bool>(), r.at("proved_infeasible").get<bool>(),
-                                r.at("seconds").get<double>(), r.at("length").get<double>(),
-                                r.at("simplified_length").get<double>(), r.at("graph").get<double>(),
-                                r.at("potential_seconds").get<double>(), r.at("status").get<std::string>()});
+        planner.runs.push_back(
+            {r.at("solved").get<bool>(), r.at("proved_infeasible").get<bool>(),
+             r.at("seconds").get<double>(), r.at("length").get<double>(),
+             r.at("simplified_length").get<double>(), r.at("graph").get<double>(),
+             r.at("potential_seconds").get<double>(), r.at("status").get<std::string>()});
       query.planners.push_back(std::move(planner));
     }
     results.queries.push_back(std::move(query));

@@ -8,10 +8,12 @@ namespace mamp::bench {
 
 namespace {
 
-std::vector<std::string> strings(const YamlReader& reader, const YAML::Node& node, const std::string& what) {
+std::vector<std::string> strings(const YamlReader& reader, const YAML::Node& node,
+                                 const std::string& what) {
   reader.expectSequence(node, what);
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(reader.string(node[i], what + " element " + std::to_string(i)));
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.push_back(reader.string(node[i], what + " element " + std::to_string(i)));
   return out;
 }
 
@@ -29,17 +31,20 @@ BenchPlanner readPlanner(const YamlReader& reader, const YAML::Node& node) {
 }
 
 QuerySpec readQuery(const YamlReader& reader, const YAML::Node& node) {
-  reader.expectMapping(node, "a query",
-                       {"scene", "object", "at_goal", "graspable", "arm", "start", "goal", "label"});
+  reader.expectMapping(
+      node, "a query",
+      {"scene", "object", "at_goal", "graspable", "arm", "start", "goal", "label"});
   QuerySpec q;
   q.scene = reader.string(reader.require(node, "scene", "a query"), "query scene");
-  if (node["object"] && node["arm"]) reader.fail(node, "a query moves either an object or an arm, not both");
+  if (node["object"] && node["arm"])
+    reader.fail(node, "a query moves either an object or an arm, not both");
   if (node["object"]) {
     q.kind = QuerySpec::Kind::Object;
     q.object = reader.string(node["object"], "query object");
     if (node["at_goal"]) q.atGoal = strings(reader, node["at_goal"], "at_goal");
     if (node["graspable"]) q.graspable = reader.boolean(node["graspable"], "graspable");
-    if (node["start"] || node["goal"]) reader.fail(node, "object queries go from the initial pose to the goal: no start/goal keys");
+    if (node["start"] || node["goal"])
+      reader.fail(node, "object queries go from the initial pose to the goal: no start/goal keys");
   } else if (node["arm"]) {
     q.kind = QuerySpec::Kind::Arm;
     q.arm = reader.string(node["arm"], "query arm");
@@ -51,11 +56,13 @@ QuerySpec readQuery(const YamlReader& reader, const YAML::Node& node) {
       q.graspObject = reader.string(reader.require(goal, "grasp", "an arm goal"), "grasped object");
       if (goal["pose"]) {
         const std::string pose = reader.string(goal["pose"], "grasp pose");
-        if (pose != "initial" && pose != "goal") reader.fail(goal["pose"], "grasp pose must be initial or goal");
+        if (pose != "initial" && pose != "goal")
+          reader.fail(goal["pose"], "grasp pose must be initial or goal");
         q.graspAtGoal = pose == "goal";
       }
     } else {
-      q.armGoal = reader.numbers(goal, "arm goal [q1, q2, q3] or {grasp: OBJECT, pose: initial|goal}", 3);
+      q.armGoal =
+          reader.numbers(goal, "arm goal [q1, q2, q3] or {grasp: OBJECT, pose: initial|goal}", 3);
     }
   } else {
     reader.fail(node, "a query needs 'object' (an object query) or 'arm' (an arm transit query)");
@@ -69,22 +76,31 @@ QuerySpec readQuery(const YamlReader& reader, const YAML::Node& node) {
 Suite loadSuite(const std::string& path) {
   const YamlReader reader(path);
   const YAML::Node root = reader.parseFile();
-  reader.expectMapping(root, "the suite",
-                       {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify", "first_solution",
-                        "planners", "queries", "random_worlds", "omplapp", "scenes", "configs"});
+  reader.expectMapping(
+      root, "the suite",
+      {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify", "first_solution",
+       "planners", "queries", "random_worlds", "random_arm_queries", "omplapp", "scenes", "configs"});
   Suite suite;
   suite.file = path;
   suite.name = reader.string(reader.require(root, "name", "the suite"), "suite name");
   const std::string kind = reader.string(reader.require(root, "kind", "the suite"), "suite kind");
-  if (kind == "ompl") suite.kind = Suite::Kind::Ompl;
-  else if (kind == "pipeline") suite.kind = Suite::Kind::Pipeline;
-  else reader.fail(root["kind"], "suite kind must be ompl or pipeline, found '" + kind + "'");
-  if (const auto n = root["runs"]) suite.runs = static_cast<int>(reader.integerInRange(n, "runs", 1, 100000));
-  if (const auto n = root["time_limit"]) suite.timeLimit = reader.positiveNumber(n, "time_limit (seconds per run)");
-  if (const auto n = root["memory_limit"]) suite.memoryLimit = reader.positiveNumber(n, "memory_limit (MB)");
-  if (const auto n = root["seed"]) suite.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
+  if (kind == "ompl")
+    suite.kind = Suite::Kind::Ompl;
+  else if (kind == "pipeline")
+    suite.kind = Suite::Kind::Pipeline;
+  else
+    reader.fail(root["kind"], "suite kind must be ompl or pipeline, found '" + kind + "'");
+  if (const auto n = root["runs"])
+    suite.runs = static_cast<int>(reader.integerInRange(n, "runs", 1, 100000));
+  if (const auto n = root["time_limit"])
+    suite.timeLimit = reader.positiveNumber(n, "time_limit (seconds per run)");
+  if (const auto n = root["memory_limit"])
+    suite.memoryLimit = reader.positiveNumber(n, "memory_limit (MB)");
+  if (const auto n = root["seed"])
+    suite.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
   if (const auto n = root["simplify"]) suite.simplify = reader.boolean(n, "simplify");
-  if (const auto n = root["first_solution"]) suite.firstSolution = reader.boolean(n, "first_solution");
+  if (const auto n = root["first_solution"])
+    suite.firstSolution = reader.boolean(n, "first_solution");
 
   if (suite.kind == Suite::Kind::Ompl) {
     const YAML::Node list = reader.require(root, "planners", "an ompl suite");
@@ -96,14 +112,32 @@ Suite loadSuite(const std::string& path) {
     }
     if (const auto n = root["random_worlds"]) {
       reader.expectMapping(n, "random_worlds", {"count", "seed", "obstacles"});
-      suite.randomWorlds.count = static_cast<int>(reader.integer(reader.require(n, "count", "random_worlds"), "count"));
-      if (n["seed"]) suite.randomWorlds.seed = static_cast<unsigned>(reader.integer(n["seed"], "random_worlds seed"));
-      if (n["obstacles"]) suite.randomWorlds.obstacles = static_cast<int>(reader.integer(n["obstacles"], "obstacles"));
+      suite.randomWorlds.count =
+          static_cast<int>(reader.integer(reader.require(n, "count", "random_worlds"), "count"));
+      if (n["seed"])
+        suite.randomWorlds.seed =
+            static_cast<unsigned>(reader.integer(n["seed"], "random_worlds seed"));
+      if (n["obstacles"])
+        suite.randomWorlds.obstacles =
+            static_cast<int>(reader.integer(n["obstacles"], "obstacles"));
       if (suite.randomWorlds.count < 0 || suite.randomWorlds.obstacles < 0)
         reader.fail(n, "random_worlds counts must not be negative");
     }
+    if (const auto n = root["random_arm_queries"]) {
+      reader.expectSequence(n, "random_arm_queries");
+      for (const auto& q : n) {
+        reader.expectMapping(q, "random arm queries", {"scene", "arm", "count", "seed"});
+        RandomArmQueries r;
+        r.scene = reader.string(reader.require(q, "scene", "random arm queries"), "scene");
+        r.arm = reader.string(reader.require(q, "arm", "random arm queries"), "arm");
+        r.count = static_cast<int>(reader.integerInRange(reader.require(q, "count", "random arm queries"), "count", 1, 10000));
+        if (q["seed"]) r.seed = static_cast<unsigned>(reader.integerInRange(q["seed"], "seed", 1, 0xffffffffLL));
+        suite.randomArmQueries.push_back(r);
+      }
+    }
     if (const auto n = root["omplapp"]) suite.omplapp = strings(reader, n, "omplapp");
-    if (suite.queries.empty() && suite.randomWorlds.count == 0 && suite.omplapp.empty())
+    if (suite.queries.empty() && suite.randomWorlds.count == 0 && suite.omplapp.empty() &&
+        suite.randomArmQueries.empty())
       reader.fail(root, "the suite has no queries, random_worlds or omplapp problems");
   } else {
     suite.scenes = strings(reader, reader.require(root, "scenes", "a pipeline suite"), "scenes");

@@ -1,4 +1,5 @@
-# Suite 2: arm transit queries, one arm moving from rest to a grasp, the other arms at rest.
+# Suite 2: arm transit queries: one arm from rest to a grasp with the other arms at rest (the
+# pipeline's transits, mostly straight), and random transits with the other arm in the way.
 name: arm_queries
 kind: ompl
 runs: 10
@@ -14,3 +15,8 @@ queries:
   - {scene: ../../scenes/two_arm_carry.yaml, arm: ARM_1, goal: {grasp: BEAM, pose: goal}}
   - {scene: ../../scenes/three_arm_relay.yaml, arm: ARM_3, goal: {grasp: BLOCK, pose: goal}}
   - {scene: ../../scenes/shared_middle.yaml, arm: ARM_2, goal: {grasp: RIGHT, pose: goal}}
+# Transits a planner must search for: the other arm stands in the way, and the straight joint-space
+# motion from start to goal is blocked.
+random_arm_queries:
+  - {scene: ../../scenes/koga1992.yaml, arm: ARM_1, count: 6, seed: 3}
+  - {scene: ../../scenes/shared_middle.yaml, arm: ARM_2, count: 4, seed: 5}

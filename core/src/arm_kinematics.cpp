@@ -39,15 +39,18 @@ std::optional<ArmConfig> inverseKinematics(const Arm& arm, const Vec2& point, do
   if (!canReach(arm, point)) return std::nullopt;
   const Vec2 d = point - arm.base;
   const double l1 = arm.link1, l2 = arm.link2;
-  const double cosQ2 = std::clamp((d.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
+  const double cosQ2 =
+      std::clamp((d.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2), -1.0, 1.0);
   double q2 = std::acos(cosQ2);
   if (branch == ElbowBranch::Negative) q2 = -q2;
-  const double q1 = std::atan2(d.y(), d.x()) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+  const double q1 =
+      std::atan2(d.y(), d.x()) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
   return ArmConfig{wrapAngle(q1), wrapAngle(q2), wrapAngle(wristAngle - q1 - q2)};
 }
 
 ElbowBranch branchOf(const ArmConfig& q) {
-  return wrapAngle(q[1]) < 0.0 && wrapAngle(q[1]) > -kPi ? ElbowBranch::Negative : ElbowBranch::Positive;
+  return wrapAngle(q[1]) < 0.0 && wrapAngle(q[1]) > -kPi ? ElbowBranch::Negative
+                                                         : ElbowBranch::Positive;
 }
 
 double maxLinkDisplacement(const Arm& arm, const ArmConfig& from, const ArmConfig& to) {

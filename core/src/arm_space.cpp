@@ -61,18 +61,24 @@ ArmConfig armConfigOf(const ob::State* state) {
 
 void setArmConfig(ob::State* state, const ArmConfig& q) {
   auto* compound = state->as<ob::CompoundState>();
-  for (unsigned j = 0; j < 3; ++j) compound->as<ob::SO2StateSpace::StateType>(j)->value = wrapAngle(q[j]);
+  for (unsigned j = 0; j < 3; ++j)
+    compound->as<ob::SO2StateSpace::StateType>(j)->value = wrapAngle(q[j]);
 }
 
 ArmValidityChecker::ArmValidityChecker(ob::SpaceInformation* si, SceneGeometryPtr geometry, int arm,
                                        std::vector<ArmConfig> arms)
-    : ob::StateValidityChecker(si), geometry_(std::move(geometry)), arm_(arm), arms_(std::move(arms)) {}
+    : ob::StateValidityChecker(si),
+      geometry_(std::move(geometry)),
+      arm_(arm),
+      arms_(std::move(arms)) {}
 
 bool ArmValidityChecker::isValid(const ArmConfig& q) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
   return geometry_->firstArmHit(arm_, q, arms_) < 0;
 }
 
-bool ArmValidityChecker::isValid(const ob::State* state) const { return isValid(armConfigOf(state)); }
+bool ArmValidityChecker::isValid(const ob::State* state) const {
+  return isValid(armConfigOf(state));
+}
 
 }  // namespace mamp

@@ -101,9 +101,15 @@ CollisionShape::CollisionShape(const Polygon& bodyFramePolygon) {
   impl_ = std::move(impl);
 }
 
-const Polygon& CollisionShape::polygon() const { return impl_->polygon; }
-const std::vector<Polygon>& CollisionShape::convexPieces() const { return impl_->pieces; }
-double CollisionShape::boundingRadius() const { return impl_->boundingRadius; }
+const Polygon& CollisionShape::polygon() const {
+  return impl_->polygon;
+}
+const std::vector<Polygon>& CollisionShape::convexPieces() const {
+  return impl_->pieces;
+}
+double CollisionShape::boundingRadius() const {
+  return impl_->boundingRadius;
+}
 
 Aabb2 CollisionShape::bounds(const Pose2& pose) const {
   Aabb2 box;

@@ -53,7 +53,8 @@ std::optional<std::string> polygonDefect(const Polygon& polygon) {
       case bg::failure_few_points:
         return "has too few distinct vertices";
       default:
-        return std::string("is not a valid simple polygon (") + bg::validity_failure_type_message(failure) + ")";
+        return std::string("is not a valid simple polygon (") +
+               bg::validity_failure_type_message(failure) + ")";
     }
   }
   return std::nullopt;
@@ -88,12 +89,13 @@ Polygon offsetPolygon(const Polygon& polygon, double distance) {
              bg::strategy::buffer::side_straight(), bg::strategy::buffer::join_miter(4.0),
              bg::strategy::buffer::end_flat(), bg::strategy::buffer::point_square());
   if (grown.empty()) return polygon;
-  const auto largest = std::max_element(grown.begin(), grown.end(), [](const BgPolygon& a, const BgPolygon& b) {
-    return bg::area(a) < bg::area(b);
-  });
+  const auto largest = std::max_element(
+      grown.begin(), grown.end(),
+      [](const BgPolygon& a, const BgPolygon& b) { return bg::area(a) < bg::area(b); });
   Polygon out;
   const auto& ring = largest->outer();
-  for (std::size_t i = 0; i + 1 < ring.size(); ++i) out.vertices.emplace_back(ring[i].x(), ring[i].y());
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i)
+    out.vertices.emplace_back(ring[i].x(), ring[i].y());
   return counterClockwise(out);
 }
 

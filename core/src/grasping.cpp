@@ -65,7 +65,8 @@ std::optional<std::vector<ArmConfig>> graspConfiguration(const SceneGeometry& ge
       const Arm& arm = scene.arms[hold.arm];
       const double d =
           (transformPoint(pose, scene.objects[object].grasps[hold.graspPoint]) - arm.base).norm();
-      if (d > arm.link1 + arm.link2 - reachMargin || d < std::abs(arm.link1 - arm.link2) + reachMargin)
+      if (d > arm.link1 + arm.link2 - reachMargin ||
+          d < std::abs(arm.link1 - arm.link2) + reachMargin)
         return std::nullopt;
     }
     auto q = holdConfiguration(scene, object, pose, hold);

@@ -36,10 +36,12 @@ ObjectValidityChecker::ObjectValidityChecker(ob::SpaceInformation* si, SceneGeom
       world_(std::move(world)) {
   const Scene& scene = geometry_->scene();
   workspaceView_.workspace = scene.workspace;
-  for (const auto& obstacle : scene.obstacles) workspaceView_.staticObstacles.push_back(obstacle.polygon);
+  for (const auto& obstacle : scene.obstacles)
+    workspaceView_.staticObstacles.push_back(obstacle.polygon);
   for (const auto& placed : world_)
     if (placed.object != object_)
-      workspaceView_.staticObstacles.push_back(transformed(scene.objects[placed.object].polygon, placed.pose));
+      workspaceView_.staticObstacles.push_back(
+          transformed(scene.objects[placed.object].polygon, placed.pose));
   workspaceView_.body = scene.objects[object_].polygon;
 }
 

@@ -40,8 +40,10 @@ void OccupancyBitmap::rasterize(const Polygon& polygon) {
 
 void OccupancyBitmap::rasterizeConvex(const Polygon& convex) {
   const Aabb2 box = boundingBox(convex);
-  const int rowLow = std::max(0, static_cast<int>(std::floor((box.min.y() - area_.min.y()) / cellHeight_)));
-  const int rowHigh = std::min(height_ - 1, static_cast<int>(std::floor((box.max.y() - area_.min.y()) / cellHeight_)));
+  const int rowLow =
+      std::max(0, static_cast<int>(std::floor((box.min.y() - area_.min.y()) / cellHeight_)));
+  const int rowHigh = std::min(
+      height_ - 1, static_cast<int>(std::floor((box.max.y() - area_.min.y()) / cellHeight_)));
   const auto& v = convex.vertices;
   for (int j = rowLow; j <= rowHigh; ++j) {
     // The convex polygon cut by this row's band is convex: its x-extent is spanned by the
@@ -68,8 +70,10 @@ void OccupancyBitmap::rasterizeConvex(const Polygon& convex) {
       }
     }
     if (xMin > xMax) continue;
-    const int colLow = std::max(0, static_cast<int>(std::floor((xMin - area_.min.x()) / cellWidth_)));
-    const int colHigh = std::min(width_ - 1, static_cast<int>(std::floor((xMax - area_.min.x()) / cellWidth_)));
+    const int colLow =
+        std::max(0, static_cast<int>(std::floor((xMin - area_.min.x()) / cellWidth_)));
+    const int colHigh =
+        std::min(width_ - 1, static_cast<int>(std::floor((xMax - area_.min.x()) / cellWidth_)));
     for (int i = colLow; i <= colHigh; ++i) block(i, j);
   }
 }

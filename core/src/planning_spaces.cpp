@@ -25,7 +25,8 @@ ob::SpaceInformationPtr makeObjectSpaceInformation(SceneGeometryPtr geometry, in
   const Scene& scene = geometry->scene();
   auto space = makeObjectStateSpace(scene.workspace);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto checker = std::make_shared<ObjectValidityChecker>(si.get(), geometry, object, std::move(world));
+  auto checker =
+      std::make_shared<ObjectValidityChecker>(si.get(), geometry, object, std::move(world));
   for (auto& predicate : predicates) checker->addPredicate(std::move(predicate));
   si->setStateValidityChecker(checker);
 
@@ -34,7 +35,8 @@ ob::SpaceInformationPtr makeObjectSpaceInformation(SceneGeometryPtr geometry, in
   si->setMotionValidator(std::make_shared<SweptMotionValidator>(
       si.get(), step, [radius](const ob::State* a, const ob::State* b) {
         const Pose2 pa = poseOf(a), pb = poseOf(b);
-        return (pb.position() - pa.position()).norm() + radius * std::abs(angleDifference(pa.theta, pb.theta));
+        return (pb.position() - pa.position()).norm() +
+               radius * std::abs(angleDifference(pa.theta, pb.theta));
       }));
   // OMPL's own interpolation helpers use this fraction; keep it at the same physical step.
   si->setStateValidityCheckingResolution(std::min(1.0, step / space->getMaximumExtent()));
@@ -49,7 +51,8 @@ ob::SpaceInformationPtr makeArmSpaceInformation(SceneGeometryPtr geometry, int a
   const Arm& model = scene.arms[arm];
   auto space = std::make_shared<ArmStateSpace>(model);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si.get(), geometry, arm, std::move(arms)));
+  si->setStateValidityChecker(
+      std::make_shared<ArmValidityChecker>(si.get(), geometry, arm, std::move(arms)));
 
   const double step = resolvedCollisionStep(settings, scene.workspace);
   si->setMotionValidator(std::make_shared<SweptMotionValidator>(

@@ -43,7 +43,8 @@ class Checker {
     const MovableObject& obj = scene_.objects[object];
     const std::string label = which == Placement::Goal ? "goal" : "initial";
     if (which == Placement::Goal && !obj.goal) {
-      add(obj.name, "goal defined", false, "no goal pose given (in the scene file or on the command line)");
+      add(obj.name, "goal defined", false,
+          "no goal pose given (in the scene file or on the command line)");
       return;
     }
     const Pose2 pose = which == Placement::Goal ? *obj.goal : obj.initial;
@@ -56,8 +57,10 @@ class Checker {
     if (const int hit = geometry_.firstObstacleHit(object, pose); hit >= 0)
       collision = "overlaps obstacle '" + scene_.obstacles[hit].name + "'";
     const auto others = placements(object, which);
-    if (const int hit = geometry_.firstPlacementHit(object, pose, others); collision.empty() && hit >= 0)
-      collision = "overlaps object '" + scene_.objects[others[hit].object].name + "' at its " + label;
+    if (const int hit = geometry_.firstPlacementHit(object, pose, others);
+        collision.empty() && hit >= 0)
+      collision =
+          "overlaps object '" + scene_.objects[others[hit].object].name + "' at its " + label;
     add(obj.name, label + " collision-free", collision.empty(), collision);
 
     if (scene_.arms.empty()) return;  // pure object-path problem: nothing grasps
@@ -133,10 +136,12 @@ class Checker {
   }
 
   static std::string formatPose(const Pose2& p) {
-    return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.theta) + "]";
+    return "[" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " + std::to_string(p.theta) +
+           "]";
   }
 
-  void add(const std::string& subject, const std::string& check, bool passed, const std::string& detail) {
+  void add(const std::string& subject, const std::string& check, bool passed,
+           const std::string& detail) {
     report_.results.push_back({subject, check, passed, passed ? std::string() : detail});
   }
 

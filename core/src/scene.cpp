@@ -11,7 +11,9 @@ int indexByName(const std::vector<T>& items, const std::string& name) {
 }
 }  // namespace
 
-int Scene::armIndex(const std::string& armName) const { return indexByName(arms, armName); }
+int Scene::armIndex(const std::string& armName) const {
+  return indexByName(arms, armName);
+}
 int Scene::objectIndex(const std::string& objectName) const {
   return indexByName(objects, objectName);
 }

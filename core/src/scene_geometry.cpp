@@ -10,7 +10,8 @@ double defaultClearance(const Aabb2& workspace) {
 }
 
 SceneGeometry::SceneGeometry(Scene scene, double clearance)
-    : scene_(std::move(scene)), clearance_(clearance < 0.0 ? defaultClearance(scene_.workspace) : clearance) {
+    : scene_(std::move(scene)),
+      clearance_(clearance < 0.0 ? defaultClearance(scene_.workspace) : clearance) {
   for (const auto& object : scene_.objects) {
     objectShapes_.emplace_back(object.polygon);
     clearanceShapes_.emplace_back(exact::offsetPolygon(object.polygon, clearance_));
@@ -38,7 +39,8 @@ int SceneGeometry::firstObstacleHit(int object, const Pose2& pose) const {
   return -1;
 }
 
-bool SceneGeometry::objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB, bool bothMoving) const {
+bool SceneGeometry::objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB,
+                                   bool bothMoving) const {
   const CollisionShape& shapeA = clearanceShapes_[a];
   const CollisionShape& shapeB = bothMoving ? clearanceShapes_[b] : objectShapes_[b];
   const double reach = shapeA.boundingRadius() + shapeB.boundingRadius();

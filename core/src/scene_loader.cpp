@@ -38,10 +38,12 @@ class SceneParser {
     }
     const YAML::Node objects = reader_.require(root, "objects", "the scene");
     reader_.expectSequence(objects, "'objects'");
-    if (objects.size() == 0) reader_.fail(objects, "'objects' is empty: a scene needs at least one movable object");
+    if (objects.size() == 0)
+      reader_.fail(objects, "'objects' is empty: a scene needs at least one movable object");
     // Sequencing keys its memo by the set of objects at their goals, a 64-bit mask.
     if (objects.size() > 63)
-      reader_.fail(objects, "'objects' lists " + std::to_string(objects.size()) + " objects; at most 63 are supported");
+      reader_.fail(objects, "'objects' lists " + std::to_string(objects.size()) +
+                                " objects; at most 63 are supported");
     for (const auto& node : objects)
       scene.objects.push_back(parseObject(node, scene.workspace, scene.arms.size()));
 
@@ -60,8 +62,8 @@ class SceneParser {
     box.min = reader_.point(reader_.require(node, "min", "'workspace'"), "workspace min");
     box.max = reader_.point(reader_.require(node, "max", "'workspace'"), "workspace max");
     if (box.max.x() <= box.min.x() || box.max.y() <= box.min.y())
-      reader_.fail(node, "workspace max " + formatPoint(box.max) +
-                             " must be greater than min " + formatPoint(box.min) + " in x and y");
+      reader_.fail(node, "workspace max " + formatPoint(box.max) + " must be greater than min " +
+                             formatPoint(box.min) + " in x and y");
     return box;
   }
 
@@ -100,15 +102,18 @@ class SceneParser {
     const YAML::Node baseNode = reader_.require(node, "base", owner);
     arm.base = reader_.point(baseNode, owner + " base");
     if (!workspace.contains(arm.base))
-      reader_.fail(baseNode, owner + " base " + formatPoint(arm.base) + " lies outside the workspace");
+      reader_.fail(baseNode,
+                   owner + " base " + formatPoint(arm.base) + " lies outside the workspace");
     const YAML::Node linksNode = reader_.require(node, "links", owner);
     const auto links = reader_.numbers(linksNode, owner + " links [l1, l2]", 2);
     if (links[0] <= 0.0 || links[1] <= 0.0)
       reader_.fail(linksNode, owner + " link lengths must be positive");
     arm.link1 = links[0];
     arm.link2 = links[1];
-    arm.linkWidth = reader_.positiveNumber(reader_.require(node, "link_width", owner), owner + " link_width");
-    const auto rest = reader_.numbers(reader_.require(node, "rest", owner), owner + " rest [q1, q2, q3]", 3);
+    arm.linkWidth =
+        reader_.positiveNumber(reader_.require(node, "link_width", owner), owner + " link_width");
+    const auto rest =
+        reader_.numbers(reader_.require(node, "rest", owner), owner + " rest [q1, q2, q3]", 3);
     arm.rest = {rest[0], rest[1], rest[2]};
     return arm;
   }
@@ -118,7 +123,8 @@ class SceneParser {
     const YAML::Node poseNode = node[key];
     const Pose2 pose = reader_.pose(poseNode, owner + " " + key);
     if (!exact::polygonWithinBox(transformed(polygon, pose), workspace))
-      reader_.fail(poseNode, owner + " " + key + " pose puts the object (partly) outside the workspace");
+      reader_.fail(poseNode,
+                   owner + " " + key + " pose puts the object (partly) outside the workspace");
     return pose;
   }
 
@@ -136,8 +142,8 @@ class SceneParser {
       reader_.fail(armsNode, owner + " arms_required must be 1 or 2, found " + armsNode.Scalar());
     // A scene without arms is a pure object-path problem: arm counts are not checked there.
     if (armCount > 0 && static_cast<std::size_t>(arms) > armCount)
-      reader_.fail(armsNode, owner + " needs " + std::to_string(arms) + " arms but the scene has only " +
-                                 std::to_string(armCount));
+      reader_.fail(armsNode, owner + " needs " + std::to_string(arms) +
+                                 " arms but the scene has only " + std::to_string(armCount));
     object.armsRequired = static_cast<int>(arms);
 
     const YAML::Node graspsNode = reader_.require(node, "grasps", owner);
@@ -145,8 +151,9 @@ class SceneParser {
     if (armCount > 0 && object.grasps.empty())
       reader_.fail(graspsNode, owner + " has no grasp points; expected at least one");
     if (object.armsRequired == 2 && object.grasps.size() < 2)
-      reader_.fail(graspsNode, owner + " needs two arms, so it needs at least two grasp points, found " +
-                                   std::to_string(object.grasps.size()));
+      reader_.fail(graspsNode,
+                   owner + " needs two arms, so it needs at least two grasp points, found " +
+                       std::to_string(object.grasps.size()));
     for (std::size_t i = 0; i < object.grasps.size(); ++i) {
       if (!exact::pointInPolygon(object.grasps[i], object.polygon))
         reader_.fail(graspsNode[i], owner + " grasp " + std::to_string(i) + " " +

@@ -56,7 +56,8 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   }
   if (!valid) {
     lastValid.second = static_cast<double>(i - 1) / n;
-    if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+    if (lastValid.first)
+      si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
     ++invalid_;
   } else {
     ++valid_;

@@ -158,8 +158,8 @@ long long YamlReader::integerInRange(const YAML::Node& node, const std::string& 
                                      long long high) const {
   const long long value = integer(node, what);
   if (value < low || value > high)
-    fail(node, what + " must be an integer from " + std::to_string(low) + " to " + std::to_string(high) + ", found " +
-                   node.Scalar());
+    fail(node, what + " must be an integer from " + std::to_string(low) + " to " +
+                   std::to_string(high) + ", found " + node.Scalar());
   return value;
 }
 
@@ -184,9 +184,9 @@ std::string YamlReader::scalarText(const YAML::Node& node, const std::string& wh
 std::vector<double> YamlReader::numbers(const YAML::Node& node, const std::string& what,
                                         std::size_t expectedCount) const {
   if (!node.IsSequence() || node.size() != expectedCount)
-    fail(node, what + " must be a list of " + std::to_string(expectedCount) + " numbers, found " +
-                   (node.IsSequence() ? "a list of " + std::to_string(node.size())
-                                      : describe(node)));
+    fail(node,
+         what + " must be a list of " + std::to_string(expectedCount) + " numbers, found " +
+             (node.IsSequence() ? "a list of " + std::to_string(node.size()) : describe(node)));
   std::vector<double> values;
   for (std::size_t i = 0; i < node.size(); ++i)
     values.push_back(number(node[i], what + " element " + std::to_string(i)));

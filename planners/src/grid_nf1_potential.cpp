@@ -6,8 +6,9 @@ namespace mamp::planners {
 
 namespace ob = ompl::base;
 
-bool GridNf1Potential::prepare(const StateGrid& grid, const ob::SpaceInformationPtr&, CellValidity& validity,
-                               const ob::State* goal, const ob::PlannerTerminationCondition& ptc) {
+bool GridNf1Potential::prepare(const StateGrid& grid, const ob::SpaceInformationPtr&,
+                               CellValidity& validity, const ob::State* goal,
+                               const ob::PlannerTerminationCondition& ptc) {
   values_.assign(grid.cellCount(), kUnreached);
   const std::size_t goalCell = grid.cellOf(goal);
   // The goal cell is seeded even when its centre is invalid: the exact goal state is valid.

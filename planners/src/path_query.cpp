@@ -18,8 +18,9 @@ namespace mamp::planners {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* start, const ob::State* goal,
-                            const PlannerSpec& spec, const QueryOptions& options) {
+QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* start,
+                            const ob::State* goal, const PlannerSpec& spec,
+                            const QueryOptions& options) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->setStartAndGoalStates(start, goal);
   const PlannerEntry* entry = findPlanner(spec.type);
@@ -46,8 +47,9 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
   }
   // Some anytime planners (LBTRRT, SST) ignore the cost threshold: also stop on an exact solution.
   const ob::PlannerTerminationCondition ptc =
-      anytime ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(options.timeLimit),
-                                                  ob::exactSolnPlannerTerminationCondition(pdef))
+      anytime ? ob::plannerOrTerminationCondition(
+                    ob::timedPlannerTerminationCondition(options.timeLimit),
+                    ob::exactSolnPlannerTerminationCondition(pdef))
               : ob::timedPlannerTerminationCondition(options.timeLimit);
   outcome.status = planner->solve(ptc);
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -64,7 +66,8 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
   }
 
   if (outcome.solved) {
-    outcome.rawPath = std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    outcome.rawPath =
+        std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
     outcome.rawLength = outcome.rawPath->length();
     outcome.path = std::make_shared<og::PathGeometric>(*outcome.rawPath);
     if (options.simplify) shortcutPath(*outcome.path);
@@ -113,13 +116,16 @@ void shortcutPath(og::PathGeometric& path) {
         break;
       }
     }
-    if (bad == last + 1 && good != last && si->checkMotion(states[i], states[last])) good = last;
+    if (bad == last + 1 && good != last && si->checkMotion(states[i], states[last]))
+      good = last;
     else {
       std::size_t hi = std::min(bad, last + 1);
       while (hi - good > 1) {
         const std::size_t mid = (good + hi) / 2;
-        if (si->checkMotion(states[i], states[mid])) good = mid;
-        else hi = mid;
+        if (si->checkMotion(states[i], states[mid]))
+          good = mid;
+        else
+          hi = mid;
       }
     }
     keep[good] = true;
@@ -127,8 +133,10 @@ void shortcutPath(og::PathGeometric& path) {
   }
   std::vector<ob::State*> result;
   for (std::size_t k = 0; k < states.size(); ++k) {
-    if (keep[k]) result.push_back(states[k]);
-    else si->freeState(states[k]);
+    if (keep[k])
+      result.push_back(states[k]);
+    else
+      si->freeState(states[k]);
   }
   states = std::move(result);
 }

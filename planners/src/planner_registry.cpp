@@ -43,14 +43,16 @@ namespace {
 
 template <typename P>
 PlannerEntry entry(std::string name, std::string description, bool anytime = false) {
-  return {std::move(name), std::move(description), anytime,
-          [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); }};
+  return {
+      std::move(name), std::move(description), anytime,
+      [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); }};
 }
 
 /// BIT* and ABIT* default to k-nearest graphs, under which OMPL insists on a "k" name prefix.
 template <typename P>
 PlannerEntry kNearestEntry(std::string name, std::string description) {
-  return {name, std::move(description), true, [name](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
+  return {name, std::move(description), true,
+          [name](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
             return std::make_shared<P>(si, "k" + name);
           }};
 }
@@ -82,7 +84,8 @@ std::string joined(const std::vector<std::string>& items) {
 // they cannot be stopped at a first solution), and SST rarely lands exactly on a goal state.
 const std::vector<PlannerEntry>& plannerEntries() {
   static const std::vector<PlannerEntry> entries = {
-      entry<PotentialField>("pf", "PotentialField: best-first search of a grid ordered by a potential (this paper)"),
+      entry<PotentialField>(
+          "pf", "PotentialField: best-first search of a grid ordered by a potential (this paper)"),
       entry<og::RRT>("RRT", "Rapidly-exploring random tree"),
       entry<og::RRTConnect>("RRTConnect", "Bidirectional RRT with greedy connection"),
       entry<og::RRTstar>("RRTstar", "Asymptotically optimal RRT", true),
@@ -125,7 +128,8 @@ ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformation
   const PlannerEntry* found = findPlanner(spec.type);
   if (!found) {
     const std::string near = nearestName(spec.type, names());
-    fail(spec.where, "unknown planner '" + spec.type + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
+    fail(spec.where, "unknown planner '" + spec.type + "'" +
+                         (near.empty() ? "" : "; did you mean '" + near + "'?") +
                          " Valid planners: " + joined(names()));
   }
   ob::PlannerPtr planner = found->make(si);
@@ -148,7 +152,8 @@ ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformation
     }
     if (!accepted) {
       const std::string range = params[setting.key].getRangeSuggestion();
-      fail(setting.where, "planner " + found->name + " refuses " + setting.key + " = '" + setting.value + "'" + why +
+      fail(setting.where, "planner " + found->name + " refuses " + setting.key + " = '" +
+                              setting.value + "'" + why +
                               (range.empty() ? "" : " (suggested range " + range + ")"));
     }
   }

@@ -14,8 +14,9 @@ SourceLocation locationOf(const YamlReader& reader, const YAML::Node& node) {
 }  // namespace
 
 const std::vector<std::string>& planningConfigKeys() {
-  static const std::vector<std::string> keys = {"object_planner", "arm_planner", "time_limit", "seed",
-                                                "collision_step", "clearance",   "simplify"};
+  static const std::vector<std::string> keys = {"object_planner", "arm_planner",    "time_limit",
+                                                "seed",           "collision_step", "clearance",
+                                                "simplify"};
   return keys;
 }
 
@@ -24,22 +25,26 @@ double resolvedCollisionStep(const PlanningConfig& config, const Aabb2& workspac
 }
 
 double resolvedClearance(const PlanningConfig& config, const Aabb2& workspace) {
-  return config.clearance >= 0.0 ? config.clearance : 0.5 * resolvedCollisionStep(config, workspace);
+  return config.clearance >= 0.0 ? config.clearance
+                                 : 0.5 * resolvedCollisionStep(config, workspace);
 }
 
-PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node, const std::string& what) {
+PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node,
+                            const std::string& what) {
   PlannerSpec spec;
   spec.where = locationOf(reader, node);
   if (node.IsScalar()) {
     spec.type = reader.string(node, what);
   } else {
-    if (!node.IsMap()) reader.fail(node, what + " must be a planner name or a mapping {type: NAME, <param>: value}");
+    if (!node.IsMap())
+      reader.fail(node, what + " must be a planner name or a mapping {type: NAME, <param>: value}");
     spec.type = reader.string(reader.require(node, "type", what), what + " type");
     spec.where = locationOf(reader, node["type"]);
     for (const auto& entry : node) {
       const std::string key = entry.first.as<std::string>();
       if (key == "type") continue;
-      spec.params.push_back({key, reader.scalarText(entry.second, what + " parameter '" + key + "'"),
+      spec.params.push_back({key,
+                             reader.scalarText(entry.second, what + " parameter '" + key + "'"),
                              locationOf(reader, entry.first)});
     }
   }
@@ -57,11 +62,16 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
   std::vector<std::string> allowed = planningConfigKeys();
   allowed.insert(allowed.end(), laterKeys.begin(), laterKeys.end());
   reader.expectMapping(node, "the planning configuration", allowed);
-  if (const auto n = node["object_planner"]) config.objectPlanner = readPlannerSpec(reader, n, "object_planner");
-  if (const auto n = node["arm_planner"]) config.armPlanner = readPlannerSpec(reader, n, "arm_planner");
-  if (const auto n = node["time_limit"]) config.timeLimit = reader.positiveNumber(n, "time_limit (seconds per query)");
-  if (const auto n = node["seed"]) config.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
-  if (const auto n = node["collision_step"]) config.collisionStep = reader.positiveNumber(n, "collision_step");
+  if (const auto n = node["object_planner"])
+    config.objectPlanner = readPlannerSpec(reader, n, "object_planner");
+  if (const auto n = node["arm_planner"])
+    config.armPlanner = readPlannerSpec(reader, n, "arm_planner");
+  if (const auto n = node["time_limit"])
+    config.timeLimit = reader.positiveNumber(n, "time_limit (seconds per query)");
+  if (const auto n = node["seed"])
+    config.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
+  if (const auto n = node["collision_step"])
+    config.collisionStep = reader.positiveNumber(n, "collision_step");
   if (const auto n = node["clearance"]) {
     config.clearance = reader.number(n, "clearance");
     if (config.clearance < 0.0) reader.fail(n, "clearance must be zero or positive");

@@ -20,29 +20,33 @@ namespace mamp::planners {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-PotentialField::PotentialField(const ob::SpaceInformationPtr& si) : ob::Planner(si, "PotentialField") {
+PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
+    : ob::Planner(si, "PotentialField") {
   specs_.approximateSolutions = false;
   specs_.directed = true;
   specs_.provingSolutionNonExistence = true;  // exhausting the reachable grid proves it
 
   declareParam<unsigned>("position_cells", this, &PotentialField::setPositionCells,
                          &PotentialField::getPositionCells, "2:1:4096");
-  declareParam<unsigned>("theta_cells", this, &PotentialField::setThetaCells, &PotentialField::getThetaCells,
-                         "4:1:4096");
-  declareParam<unsigned>("joint_cells", this, &PotentialField::setJointCells, &PotentialField::getJointCells,
-                         "4:1:4096");
+  declareParam<unsigned>("theta_cells", this, &PotentialField::setThetaCells,
+                         &PotentialField::getThetaCells, "4:1:4096");
+  declareParam<unsigned>("joint_cells", this, &PotentialField::setJointCells,
+                         &PotentialField::getJointCells, "4:1:4096");
   declareParam<std::string>("potential", this, &PotentialField::setPotentialName,
                             &PotentialField::getPotentialName);
   declareParam<std::string>("arbitration", this, &PotentialField::setArbitration,
                             &PotentialField::getArbitration);
-  declareParam<double>("epsilon", this, &PotentialField::setEpsilon, &PotentialField::getEpsilon, "0.:0.01:1.");
-  declareParam<unsigned>("bitmap_cells", this, &PotentialField::setBitmapCells, &PotentialField::getBitmapCells,
-                         "8:1:8192");
+  declareParam<double>("epsilon", this, &PotentialField::setEpsilon, &PotentialField::getEpsilon,
+                       "0.:0.01:1.");
+  declareParam<unsigned>("bitmap_cells", this, &PotentialField::setBitmapCells,
+                         &PotentialField::getBitmapCells, "8:1:8192");
   declareParam<bool>("direct_connection", this, &PotentialField::setDirectConnection,
                      &PotentialField::getDirectConnection, "0,1");
 
-  addPlannerProgressProperty("expanded cells INTEGER", [this] { return std::to_string(expanded_); });
-  addPlannerProgressProperty("validity checks INTEGER", [this] { return std::to_string(validityChecks_); });
+  addPlannerProgressProperty("expanded cells INTEGER",
+                             [this] { return std::to_string(expanded_); });
+  addPlannerProgressProperty("validity checks INTEGER",
+                             [this] { return std::to_string(validityChecks_); });
 }
 
 PotentialField::~PotentialField() = default;
@@ -50,8 +54,8 @@ PotentialField::~PotentialField() = default;
 namespace {
 unsigned checkedCells(const char* what, unsigned cells, unsigned low, unsigned high) {
   if (cells < low || cells > high)
-    throw ompl::Exception(std::string(what) + " must be from " + std::to_string(low) + " to " + std::to_string(high) +
-                          "; got " + std::to_string(cells));
+    throw ompl::Exception(std::string(what) + " must be from " + std::to_string(low) + " to " +
+                          std::to_string(high) + "; got " + std::to_string(cells));
   return cells;
 }
 }  // namespace
@@ -59,9 +63,15 @@ unsigned checkedCells(const char* what, unsigned cells, unsigned low, unsigned h
 void PotentialField::setPositionCells(unsigned cells) {
   resolution_.positionCells = checkedCells("position_cells", cells, 2, 4096);
 }
-void PotentialField::setThetaCells(unsigned cells) { resolution_.thetaCells = checkedCells("theta_cells", cells, 4, 4096); }
-void PotentialField::setJointCells(unsigned cells) { resolution_.jointCells = checkedCells("joint_cells", cells, 4, 4096); }
-void PotentialField::setBitmapCells(unsigned cells) { bitmapCells_ = checkedCells("bitmap_cells", cells, 8, 8192); }
+void PotentialField::setThetaCells(unsigned cells) {
+  resolution_.thetaCells = checkedCells("theta_cells", cells, 4, 4096);
+}
+void PotentialField::setJointCells(unsigned cells) {
+  resolution_.jointCells = checkedCells("joint_cells", cells, 4, 4096);
+}
+void PotentialField::setBitmapCells(unsigned cells) {
+  bitmapCells_ = checkedCells("bitmap_cells", cells, 8, 8192);
+}
 
 void PotentialField::setEpsilon(double epsilon) {
   if (!(epsilon >= 0.0 && epsilon <= 1.0)) throw ompl::Exception("epsilon must be from 0 to 1");
@@ -70,7 +80,8 @@ void PotentialField::setEpsilon(double epsilon) {
 
 void PotentialField::setPotentialName(const std::string& name) {
   if (name != "auto" && name != "workspace_nf1" && name != "grid_nf1" && name != "distance")
-    throw ompl::Exception("potential must be one of auto, workspace_nf1, grid_nf1, distance; got '" + name + "'");
+    throw ompl::Exception(
+        "potential must be one of auto, workspace_nf1, grid_nf1, distance; got '" + name + "'");
   potentialName_ = name;
 }
 
@@ -97,7 +108,8 @@ void PotentialField::clear() {
 }
 
 GridPotentialPtr PotentialField::choosePotential() const {
-  const auto* rigid = dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
+  const auto* rigid =
+      dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
   const bool se2 = si_->getStateSpace()->getType() == ob::STATE_SPACE_SE2;
   std::string name = potentialName_;
   if (name == "auto") {
@@ -107,12 +119,12 @@ GridPotentialPtr PotentialField::choosePotential() const {
   }
   if (name == "workspace_nf1") {
     if (!rigid || !se2)
-      throw ompl::Exception("PotentialField: potential 'workspace_nf1' needs an SE(2) space whose validity "
-                            "checker describes the workspace (a mamp object query)");
-    return std::make_shared<WorkspaceNf1Potential>(rigid->rigidBodyWorkspace(), bitmapCells_,
-                                                   arbitration_ == "sum" ? Arbitration::Sum
-                                                                         : Arbitration::MinPlusEpsilonMax,
-                                                   epsilon_);
+      throw ompl::Exception(
+          "PotentialField: potential 'workspace_nf1' needs an SE(2) space whose validity "
+          "checker describes the workspace (a mamp object query)");
+    return std::make_shared<WorkspaceNf1Potential>(
+        rigid->rigidBodyWorkspace(), bitmapCells_,
+        arbitration_ == "sum" ? Arbitration::Sum : Arbitration::MinPlusEpsilonMax, epsilon_);
   }
   if (name == "grid_nf1") return std::make_shared<GridNf1Potential>();
   return std::make_shared<DistancePotential>();
@@ -159,7 +171,8 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   CellValidity validity(grid, *si_);
   const auto prepareStart = std::chrono::steady_clock::now();
   const bool prepared = potential_->prepare(grid, si_, validity, scratch.goal, ptc);
-  potentialSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - prepareStart).count();
+  potentialSeconds_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - prepareStart).count();
   if (!prepared) {
     validityChecks_ = validity.checks();
     return ob::PlannerStatus::TIMEOUT;
@@ -172,8 +185,8 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
 
   std::vector<OpenCell> storage;
   storage.reserve(1u << 14);
-  std::priority_queue<OpenCell, std::vector<OpenCell>, std::greater<OpenCell>> open(std::greater<OpenCell>(),
-                                                                                   std::move(storage));
+  std::priority_queue<OpenCell, std::vector<OpenCell>, std::greater<OpenCell>> open(
+      std::greater<OpenCell>(), std::move(storage));
   std::uint64_t order = 0;
   open.push({potential_->value(startCell_, start), order++, startCell_});
 
@@ -221,7 +234,8 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   return status;
 }
 
-ob::PathPtr PotentialField::tracePath(std::size_t lastCell, const ob::State* start, const ob::State* goal) const {
+ob::PathPtr PotentialField::tracePath(std::size_t lastCell, const ob::State* start,
+                                      const ob::State* goal) const {
   std::vector<std::size_t> cells;
   for (std::size_t cell = lastCell; cell != startCell_;) {
     cells.push_back(cell);

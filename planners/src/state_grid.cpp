@@ -10,7 +10,8 @@ namespace mamp::planners {
 
 namespace ob = ompl::base;
 
-StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resolution) : space_(space) {
+StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resolution)
+    : space_(space) {
   // copyToReals needs the value locations, which only setup() computes.
   if (space->getValueLocations().empty()) space->setup();
   addAxes(space.get(), false, resolution);
@@ -29,7 +30,8 @@ StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resol
   scratch_.resize(axes_.size());
 }
 
-void StateGrid::addAxes(const ob::StateSpace* space, bool insideSE2, const GridResolution& resolution) {
+void StateGrid::addAxes(const ob::StateSpace* space, bool insideSE2,
+                        const GridResolution& resolution) {
   if (space->isCompound()) {
     const auto* compound = space->as<ob::CompoundStateSpace>();
     const bool se2 = space->getType() == ob::STATE_SPACE_SE2;
@@ -47,8 +49,10 @@ void StateGrid::addAxes(const ob::StateSpace* space, bool insideSE2, const GridR
       axes_.push_back({bounds.low[d], bounds.high[d], resolution.positionCells, false});
     return;
   }
-  throw std::invalid_argument("the potential-field grid supports SE(2), SO(2), real-vector spaces and "
-                              "their compounds, not '" + space->getName() + "'");
+  throw std::invalid_argument(
+      "the potential-field grid supports SE(2), SO(2), real-vector spaces and "
+      "their compounds, not '" +
+      space->getName() + "'");
 }
 
 std::size_t StateGrid::cellOf(const ob::State* state) const {
@@ -66,7 +70,8 @@ std::size_t StateGrid::cellOf(const ob::State* state) const {
 
 void StateGrid::cellCenter(std::size_t cell, ob::State* state) const {
   for (std::size_t k = 0; k < axes_.size(); ++k)
-    scratch_[k] = axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
+    scratch_[k] =
+        axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
   space_->copyFromReals(state, scratch_);
 }
 

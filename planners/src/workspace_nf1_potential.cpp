@@ -55,9 +55,10 @@ std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body
   if (!containsPoint(body, center)) {
     // Non-convex body with its centroid outside: use the largest convex piece's centroid.
     const auto pieces = convexDecomposition(body);
-    const auto largest = std::max_element(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) {
-      return std::abs(signedArea(a)) < std::abs(signedArea(b));
-    });
+    const auto largest =
+        std::max_element(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) {
+          return std::abs(signedArea(a)) < std::abs(signedArea(b));
+        });
     center = centroid(*largest);
   }
   const Vec2 axis = principalAxis(body, center);
@@ -69,7 +70,8 @@ std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body
   std::vector<Vec2> points;
   for (double reach : {high, low}) {
     Vec2 point = center + 0.8 * reach * axis;
-    for (int i = 0; i < 20 && !containsPoint(body, point); ++i) point = center + 0.8 * (point - center);
+    for (int i = 0; i < 20 && !containsPoint(body, point); ++i)
+      point = center + 0.8 * (point - center);
     if (!containsPoint(body, point)) point = center;
     points.push_back(point);
   }

@@ -9,21 +9,30 @@ namespace {
 
 std::uint64_t factorial(int n) {
   std::uint64_t f = 1;
-  for (int i = 2; i <= n; ++i) f = f > UINT64_MAX / static_cast<std::uint64_t>(i) ? UINT64_MAX : f * i;
+  for (int i = 2; i <= n; ++i)
+    f = f > UINT64_MAX / static_cast<std::uint64_t>(i) ? UINT64_MAX : f * i;
   return f;
 }
 
-int countOf(ObjectSet set) { return __builtin_popcountll(set); }
+int countOf(ObjectSet set) {
+  return __builtin_popcountll(set);
+}
 
-ObjectSet without(ObjectSet set, int object) { return set & ~(ObjectSet{1} << object); }
+ObjectSet without(ObjectSet set, int object) {
+  return set & ~(ObjectSet{1} << object);
+}
 
 }  // namespace
 
-const char* toString(Stage stage) { return stage == Stage::Sequencing ? "sequencing" : "arm planning"; }
+const char* toString(Stage stage) {
+  return stage == Stage::Sequencing ? "sequencing" : "arm planning";
+}
 
-ManipulationSequencer::ManipulationSequencer(int objectCount, ObjectStep objectStep, ArmStep armStep)
+ManipulationSequencer::ManipulationSequencer(int objectCount, ObjectStep objectStep,
+                                             ArmStep armStep)
     : objectCount_(objectCount), objectStep_(std::move(objectStep)), armStep_(std::move(armStep)) {
-  if (objectCount < 0 || objectCount > 63) throw std::invalid_argument("sequencing supports up to 63 objects");
+  if (objectCount < 0 || objectCount > 63)
+    throw std::invalid_argument("sequencing supports up to 63 objects");
 }
 
 ManipulationSequencer::StepRecord& ManipulationSequencer::record(int object, ObjectSet atGoal) {
@@ -150,14 +159,20 @@ std::optional<Rejection> ManipulationSequencer::classify(const std::vector<int>&
   for (std::size_t k = sequence.size(); k-- > 0;) {
     before = without(before, sequence[k]);
     const StepVerdict& verdict = objectVerdict(sequence[k], before);
-    if (!verdict.feasible) return Rejection{suffix, sequence[k], before, Stage::Sequencing, verdict.reason, 1};
+    if (!verdict.feasible)
+      return Rejection{suffix, sequence[k], before, Stage::Sequencing, verdict.reason, 1};
     suffix.insert(suffix.begin(), sequence[k]);
   }
   if (const auto failing = armStageFails(sequence)) {
     ObjectSet atGoal = 0;
     for (std::size_t k = 0; k < *failing; ++k) atGoal |= ObjectSet{1} << sequence[k];
-    return Rejection{std::vector<int>(sequence.begin() + static_cast<std::ptrdiff_t>(*failing) + 1, sequence.end()),
-                     sequence[*failing], atGoal, Stage::ArmPlanning, record(sequence[*failing], atGoal).arm->reason, 1};
+    return Rejection{std::vector<int>(sequence.begin() + static_cast<std::ptrdiff_t>(*failing) + 1,
+                                      sequence.end()),
+                     sequence[*failing],
+                     atGoal,
+                     Stage::ArmPlanning,
+                     record(sequence[*failing], atGoal).arm->reason,
+                     1};
   }
   return std::nullopt;
 }

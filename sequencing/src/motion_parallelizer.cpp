@@ -17,7 +17,9 @@ namespace {
 
 constexpr double kTimeSlack = 1e-9;
 
-bool sameConfig(const ArmConfig& a, const ArmConfig& b) { return jointTravelTime(a, b, 1.0) < 1e-9; }
+bool sameConfig(const ArmConfig& a, const ArmConfig& b) {
+  return jointTravelTime(a, b, 1.0) < 1e-9;
+}
 
 bool sharesArm(const std::vector<int>& a, const std::vector<int>& b) {
   for (int x : a)
@@ -51,7 +53,8 @@ Schedule MotionParallelizer::parallelize(Schedule schedule, ParallelizationRepor
     Schedule candidate = schedule;
     overlapForward(candidate, forward);
     if (!best || candidate.makespan() < best->makespan() - 1e-9) {
-      forward.simulations = report.simulations + forward.simulations - (best ? report.simulations : 0);
+      forward.simulations =
+          report.simulations + forward.simulations - (best ? report.simulations : 0);
       report = forward;
       report.strategy = "forward";
       best = std::move(candidate);
@@ -67,7 +70,8 @@ bool MotionParallelizer::respectsOrder(const Schedule& schedule) {
   std::vector<std::vector<std::pair<double, double>>> perObject(scene.objects.size());
   for (const auto& m : schedule.motions()) {
     for (int arm : m.motion.arms) perArm[arm].emplace_back(m.start, m.end());
-    if (m.motion.kind == Motion::Kind::Carry) perObject[m.motion.object].emplace_back(m.start, m.end());
+    if (m.motion.kind == Motion::Kind::Carry)
+      perObject[m.motion.object].emplace_back(m.start, m.end());
   }
   // An arm does one thing at a time (in any order); an object's carries keep their list order.
   for (auto& intervals : perArm) {
@@ -88,7 +92,9 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
     for (int a = 0; a < static_cast<int>(scene.arms.size()); ++a) {
       const bool aMoves = timeline.armMovesAt(a, t);
       for (int b = a + 1; b < static_cast<int>(scene.arms.size()); ++b)
-        if ((aMoves || timeline.armMovesAt(b, t)) && geometry_->armsCollide(a, s.arms[a], b, s.arms[b])) return false;
+        if ((aMoves || timeline.armMovesAt(b, t)) &&
+            geometry_->armsCollide(a, s.arms[a], b, s.arms[b]))
+          return false;
     }
     for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
       const bool oMoves = timeline.objectMovesAt(o, t);
@@ -136,7 +142,8 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
   return true;
 }
 
-void MotionParallelizer::dropReturnsToRest(Schedule& schedule, ParallelizationReport& report) const {
+void MotionParallelizer::dropReturnsToRest(Schedule& schedule,
+                                           ParallelizationReport& report) const {
   const Scene& scene = geometry_->scene();
   for (std::size_t i = schedule.motions().size(); i-- > 0;) {
     const ScheduledMotion& back = schedule.motions()[i];
@@ -147,7 +154,8 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule, ParallelizationRe
     while (j < schedule.motions().size() && !schedule.motions()[j].motion.movesArm(arm)) ++j;
     if (j == schedule.motions().size()) continue;  // the final return to rest stays
     const ScheduledMotion& out = schedule.motions()[j];
-    if (out.motion.kind != Motion::Kind::Transit || !sameConfig(out.motion.configs.front()[0], scene.arms[arm].rest))
+    if (out.motion.kind != Motion::Kind::Transit ||
+        !sameConfig(out.motion.configs.front()[0], scene.arms[arm].rest))
       continue;
 
     // The arm stays where it was (X) and later goes straight to where it was heading (Y), planned
@@ -166,13 +174,15 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule, ParallelizationRe
       setArmConfig(start.get(), x);
       setArmConfig(goal.get(), y);
       if (!si->isValid(start.get())) continue;
-      const auto outcome = planners::solvePathQuery(si, start.get(), goal.get(), config_.planning.armPlanner,
-                                                    {config_.planning.timeLimit, config_.planning.simplify});
+      const auto outcome =
+          planners::solvePathQuery(si, start.get(), goal.get(), config_.planning.armPlanner,
+                                   {config_.planning.timeLimit, config_.planning.simplify});
       if (!outcome.solved) continue;
       Motion direct;
       direct.kind = Motion::Kind::Transit;
       direct.arms = {arm};
-      for (const auto* state : outcome.path->getStates()) direct.configs.push_back({armConfigOf(state)});
+      for (const auto* state : outcome.path->getStates())
+        direct.configs.push_back({armConfigOf(state)});
       direct.configs.front() = {x};
       direct.configs.back() = {y};
       timeMotion(direct, config_.maxJointSpeed);
@@ -182,8 +192,9 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule, ParallelizationRe
     motions.erase(motions.begin() + static_cast<std::ptrdiff_t>(i));
     candidate.retimeSequentially();
     const double from = i < motions.size() ? motions[i].start : candidate.makespan();
-    const double to = sameConfig(x, y) ? (j - 1 < motions.size() ? motions[j - 1].start : candidate.makespan())
-                                       : motions[j - 1].end();
+    const double to = sameConfig(x, y)
+                          ? (j - 1 < motions.size() ? motions[j - 1].start : candidate.makespan())
+                          : motions[j - 1].end();
     ++report.simulations;
     if (!collisionFree(candidate, from, to)) continue;
     const bool consecutive = j == i + 1;
@@ -214,12 +225,14 @@ std::string MotionParallelizer::describe(const Schedule& schedule, const Task& t
   std::vector<int> objects;
   for (std::size_t i = task.begin; i < task.end; ++i) {
     const Motion& m = schedule.motions()[i].motion;
-    if (m.kind == Motion::Kind::Carry && std::find(objects.begin(), objects.end(), m.object) == objects.end())
+    if (m.kind == Motion::Kind::Carry &&
+        std::find(objects.begin(), objects.end(), m.object) == objects.end())
       objects.push_back(m.object);
   }
   if (objects.empty()) return text + " (transit)";
   text += " (";
-  for (std::size_t k = 0; k < objects.size(); ++k) text += (k ? ", " : "") + scene.objects[objects[k]].name;
+  for (std::size_t k = 0; k < objects.size(); ++k)
+    text += (k ? ", " : "") + scene.objects[objects[k]].name;
   return text + ")";
 }
 
@@ -235,7 +248,8 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
     std::vector<double> offsets{0.0};
     for (std::size_t i = first.begin; i < first.end; ++i) {
       firstEnd = std::max(firstEnd, motions[i].end());
-      for (double tau : motions[i].motion.times) offsets.push_back(motions[i].start + tau - firstStart);
+      for (double tau : motions[i].motion.times)
+        offsets.push_back(motions[i].start + tau - firstStart);
     }
     const double current = motions[second.begin].start - firstStart;
     offsets.push_back(current);
@@ -244,7 +258,8 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
     constexpr int kGrid = 64;
     for (int g = 1; g < kGrid; ++g) offsets.push_back(current * g / kGrid);
     std::sort(offsets.begin(), offsets.end());
-    offsets.erase(std::unique(offsets.begin(), offsets.end(), [](double a, double b) { return b - a < 1e-9; }),
+    offsets.erase(std::unique(offsets.begin(), offsets.end(),
+                              [](double a, double b) { return b - a < 1e-9; }),
                   offsets.end());
     while (offsets.size() > 1 && offsets.back() > current + 1e-9) offsets.pop_back();
 
@@ -263,12 +278,15 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
     std::size_t low = 0, high = offsets.size() - 1;  // offsets[high] (sequential) works
     while (low < high) {
       const std::size_t mid = (low + high) / 2;
-      if (works(offsets[mid])) high = mid;
-      else low = mid + 1;
+      if (works(offsets[mid]))
+        high = mid;
+      else
+        low = mid + 1;
     }
     const double offset = offsets[high];
     if (offset < current - 1e-9) schedule = shifted(offset);
-    report.overlaps.push_back({describe(schedule, first), describe(schedule, second), firstEnd - firstStart,
+    report.overlaps.push_back({describe(schedule, first), describe(schedule, second),
+                               firstEnd - firstStart,
                                std::max(0.0, (firstEnd - firstStart) - offset)});
   }
   std::reverse(report.overlaps.begin(), report.overlaps.end());
@@ -282,17 +300,20 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
     const Task& task = paths[k];
     const double current = motions[task.begin].start;
     double duration = 0.0;
-    for (std::size_t i = task.begin; i < task.end; ++i) duration = std::max(duration, motions[i].end() - current);
+    for (std::size_t i = task.begin; i < task.end; ++i)
+      duration = std::max(duration, motions[i].end() - current);
     // Not before the path before it starts, nor before its arms are free and its objects put down.
     double earliest = motions[paths[k - 1].begin].start;
     std::vector<double> carriedUntil(objectCount, 0.0);
     std::vector<int> carried;
     for (std::size_t i = task.begin; i < task.end; ++i)
-      if (motions[i].motion.kind == Motion::Kind::Carry) carried.push_back(motions[i].motion.object);
+      if (motions[i].motion.kind == Motion::Kind::Carry)
+        carried.push_back(motions[i].motion.object);
     for (std::size_t i = 0; i < task.begin; ++i) {
       const Motion& m = motions[i].motion;
       if (sharesArm(m.arms, task.arms)) earliest = std::max(earliest, motions[i].end());
-      if (m.kind == Motion::Kind::Carry && std::find(carried.begin(), carried.end(), m.object) != carried.end())
+      if (m.kind == Motion::Kind::Carry &&
+          std::find(carried.begin(), carried.end(), m.object) != carried.end())
         earliest = std::max(earliest, motions[i].end());
     }
     if (earliest >= current - 1e-9) continue;  // already as early as its arms and objects allow
@@ -301,7 +322,8 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
     for (int g = 0; g <= kGrid; ++g) starts.push_back(earliest + (current - earliest) * g / kGrid);
     for (std::size_t i = 0; i < task.begin; ++i)
       for (double tau : motions[i].motion.times)
-        if (motions[i].start + tau > earliest && motions[i].start + tau < current) starts.push_back(motions[i].start + tau);
+        if (motions[i].start + tau > earliest && motions[i].start + tau < current)
+          starts.push_back(motions[i].start + tau);
     std::sort(starts.begin(), starts.end());
 
     // While this path is placed, later ones wait until everything placed has ended (where the
@@ -327,16 +349,20 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
     std::size_t low = 0, high = starts.size() - 1;  // starting where it is always works
     while (low < high) {
       const std::size_t mid = (low + high) / 2;
-      if (works(starts[mid])) high = mid;
-      else low = mid + 1;
+      if (works(starts[mid]))
+        high = mid;
+      else
+        low = mid + 1;
     }
     const double start = starts[high];
     placeAt(schedule, start);
     const Task& before = paths[k - 1];
     double beforeEnd = 0.0;
-    for (std::size_t i = before.begin; i < before.end; ++i) beforeEnd = std::max(beforeEnd, motions[i].end());
+    for (std::size_t i = before.begin; i < before.end; ++i)
+      beforeEnd = std::max(beforeEnd, motions[i].end());
     report.overlaps.push_back({describe(schedule, before), describe(schedule, task),
-                               beforeEnd - motions[before.begin].start, std::max(0.0, beforeEnd - start)});
+                               beforeEnd - motions[before.begin].start,
+                               std::max(0.0, beforeEnd - start)});
   }
 }
 

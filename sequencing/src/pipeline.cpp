@@ -13,16 +13,19 @@ namespace ob = ompl::base;
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 }  // namespace
 
 ManipulationPipeline::ManipulationPipeline(SceneGeometryPtr geometry, PipelineConfig config)
     : geometry_(std::move(geometry)),
       config_(std::move(config)),
       transferPlanner_(geometry_, config_),
-      sequencer_(static_cast<int>(geometry_->scene().objects.size()),
-                 [this](int o, ObjectSet s) { return objectStep(o, s); },
-                 [this](int o, ObjectSet s) { return armStep(o, s); }) {}
+      sequencer_(
+          static_cast<int>(geometry_->scene().objects.size()),
+          [this](int o, ObjectSet s) { return objectStep(o, s); },
+          [this](int o, ObjectSet s) { return armStep(o, s); }) {}
 
 std::vector<ObjectPlacement> ManipulationPipeline::worldFor(int object, ObjectSet atGoal) const {
   const Scene& scene = geometry_->scene();
@@ -52,7 +55,8 @@ std::string ManipulationPipeline::describeStep(int object, ObjectSet atGoal) con
 StepVerdict ManipulationPipeline::objectStep(int object, ObjectSet atGoal) {
   const auto start = Clock::now();
   const Scene& scene = geometry_->scene();
-  auto si = makeObjectSpaceInformation(geometry_, object, worldFor(object, atGoal), {config_.planning.collisionStep});
+  auto si = makeObjectSpaceInformation(geometry_, object, worldFor(object, atGoal),
+                                       {config_.planning.collisionStep});
   ob::ScopedState<> from(si), to(si);
   setPose(from.get(), scene.objects[object].initial);
   setPose(to.get(), *scene.objects[object].goal);
@@ -62,8 +66,9 @@ StepVerdict ManipulationPipeline::objectStep(int object, ObjectSet atGoal) {
   } else if (!si->isValid(to.get())) {
     verdict.reason = "its goal is blocked";
   } else {
-    const auto outcome = planners::solvePathQuery(si, from.get(), to.get(), config_.planning.objectPlanner,
-                                                  {config_.planning.timeLimit, false});
+    const auto outcome =
+        planners::solvePathQuery(si, from.get(), to.get(), config_.planning.objectPlanner,
+                                 {config_.planning.timeLimit, false});
     verdict.feasible = outcome.solved;
     if (!verdict.feasible) verdict.reason = "no object path: " + planners::describeOutcome(outcome);
   }
@@ -91,7 +96,8 @@ PipelineResult ManipulationPipeline::run() {
   const Scene& scene = geometry_->scene();
 
   auto t0 = Clock::now();
-  result.checks = runPreliminaryChecks(*geometry_, planners::resolvedCollisionStep(config_.planning, scene.workspace));
+  result.checks = runPreliminaryChecks(
+      *geometry_, planners::resolvedCollisionStep(config_.planning, scene.workspace));
   times_.preliminaryChecks = secondsSince(t0);
   if (!result.checks.passed()) {
     result.outcome = PipelineResult::Outcome::CheckFailed;
@@ -147,13 +153,15 @@ PipelineResult ManipulationPipeline::run() {
                 {"memo_hits", stats.memoHits},
                 {"arm_stage_attempts", stats.armStageAttempts},
                 {"sequential_makespan", result.sequentialMakespan},
-                {"makespan_ratio", result.sequentialMakespan > 0 ? result.makespan / result.sequentialMakespan : 1.0},
-                {"seconds", {{"preliminary_checks", times_.preliminaryChecks},
-                             {"sequencing", times_.sequencing},
-                             {"arm_planning", times_.armPlanning},
-                             {"parallelization", times_.parallelization},
-                             {"frames", times_.frames},
-                             {"total", times_.total}}},
+                {"makespan_ratio",
+                 result.sequentialMakespan > 0 ? result.makespan / result.sequentialMakespan : 1.0},
+                {"seconds",
+                 {{"preliminary_checks", times_.preliminaryChecks},
+                  {"sequencing", times_.sequencing},
+                  {"arm_planning", times_.armPlanning},
+                  {"parallelization", times_.parallelization},
+                  {"frames", times_.frames},
+                  {"total", times_.total}}},
                 {"object_planner", config_.planning.objectPlanner.describe()},
                 {"arm_planner", config_.planning.armPlanner.describe()},
                 {"seed", config_.planning.seed}};
@@ -161,7 +169,9 @@ PipelineResult ManipulationPipeline::run() {
     const auto& p = *result.parallelization;
     nlohmann::json overlaps = nlohmann::json::array();
     for (const auto& o : p.overlaps)
-      overlaps.push_back({{"first", o.first}, {"second", o.second}, {"first_duration", o.firstDuration},
+      overlaps.push_back({{"first", o.first},
+                          {"second", o.second},
+                          {"first_duration", o.firstDuration},
                           {"overlap", o.overlap}});
     plan.stats["parallelization"] = {{"strategy", p.strategy},
                                      {"merged_returns", p.mergedReturns},

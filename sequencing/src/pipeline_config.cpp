@@ -5,20 +5,24 @@
 namespace mamp::sequencing {
 
 const std::vector<std::string>& pipelineConfigKeys() {
-  static const std::vector<std::string> keys = {"max_joint_speed", "max_step", "parallelize", "parallelizer"};
+  static const std::vector<std::string> keys = {"max_joint_speed", "max_step", "parallelize",
+                                                "parallelizer"};
   return keys;
 }
 
 void readPipelineConfig(const YamlReader& reader, const YAML::Node& node, PipelineConfig& config) {
   planners::readPlanningConfig(reader, node, config.planning, pipelineConfigKeys());
   if (!node || node.IsNull()) return;
-  if (const auto n = node["max_joint_speed"]) config.maxJointSpeed = reader.positiveNumber(n, "max_joint_speed (rad/s)");
+  if (const auto n = node["max_joint_speed"])
+    config.maxJointSpeed = reader.positiveNumber(n, "max_joint_speed (rad/s)");
   if (const auto n = node["max_step"]) config.maxStep = reader.positiveNumber(n, "max_step");
   if (const auto n = node["parallelize"]) config.parallelize = reader.boolean(n, "parallelize");
   if (const auto n = node["parallelizer"]) {
     config.parallelizer = reader.string(n, "parallelizer");
-    if (config.parallelizer != "backward" && config.parallelizer != "forward" && config.parallelizer != "best")
-      reader.fail(n, "parallelizer must be backward, forward or best, found '" + config.parallelizer + "'");
+    if (config.parallelizer != "backward" && config.parallelizer != "forward" &&
+        config.parallelizer != "best")
+      reader.fail(
+          n, "parallelizer must be backward, forward or best, found '" + config.parallelizer + "'");
   }
 }
 

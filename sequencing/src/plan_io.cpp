@@ -56,8 +56,7 @@ class PathTracker {
         break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
-        if (!stack.empty())
-          stack.pop_back();
+        if (!stack.empty()) stack.pop_back();
         break;
       case json::parse_event_t::key: {
         Level& top = stack.back();
@@ -92,8 +91,7 @@ class PathTracker {
 
   void enterValue() {
     auto& stack = state_->stack;
-    if (!stack.empty() && !stack.back().object)
-      ++stack.back().count;
+    if (!stack.empty() && !stack.back().object) ++stack.back().count;
   }
 
   std::string path(bool pending) const {
@@ -130,8 +128,7 @@ std::pair<int, int> lineAndColumn(const std::string& text, std::size_t byte) {
 std::string parseErrorDetail(const std::string& what) {
   std::string detail = what;
   const auto bracket = detail.find("] ");
-  if (bracket != std::string::npos)
-    detail = detail.substr(bracket + 2);
+  if (bracket != std::string::npos) detail = detail.substr(bracket + 2);
   const auto colon = detail.find(": ");
   if (detail.rfind("parse error", 0) == 0 && colon != std::string::npos)
     detail = detail.substr(colon + 2);
@@ -141,10 +138,8 @@ std::string parseErrorDetail(const std::string& what) {
 class PlanParser {
  public:
   PlanParser(std::string source, const Scene& scene) : source_(std::move(source)), scene_(scene) {
-    for (const auto& arm : scene.arms)
-      armNames_.push_back(arm.name);
-    for (const auto& object : scene.objects)
-      objectNames_.push_back(object.name);
+    for (const auto& arm : scene.arms) armNames_.push_back(arm.name);
+    for (const auto& object : scene.objects) objectNames_.push_back(object.name);
   }
 
   Plan parse(const std::string& text) {
@@ -193,8 +188,7 @@ class PlanParser {
     if (plan.makespan < 0.0)
       fail("makespan", "must not be negative, got " + format17(plan.makespan));
     plan.maxStep = number(require(root, "max_step", ""), "max_step");
-    if (plan.maxStep <= 0.0)
-      fail("max_step", "must be positive, got " + format17(plan.maxStep));
+    if (plan.maxStep <= 0.0) fail("max_step", "must be positive, got " + format17(plan.maxStep));
 
     if (const auto events = root.find("events"); events != root.end()) {
       expectArray(*events, "events", "an array of events");
@@ -226,26 +220,22 @@ class PlanParser {
 
   const json& require(const json& object, const char* key, const std::string& path) const {
     const auto it = object.find(key);
-    if (it == object.end())
-      fail(path, std::string("missing key ") + inQuotes(key));
+    if (it == object.end()) fail(path, std::string("missing key ") + inQuotes(key));
     return *it;
   }
 
   void expectObject(const json& value, const std::string& path, const std::string& what) const {
-    if (!value.is_object())
-      fail(path, "expected " + what + ", got " + value.type_name());
+    if (!value.is_object()) fail(path, "expected " + what + ", got " + value.type_name());
   }
 
   void expectArray(const json& value, const std::string& path, const std::string& what) const {
-    if (!value.is_array())
-      fail(path, "expected " + what + ", got " + value.type_name());
+    if (!value.is_array()) fail(path, "expected " + what + ", got " + value.type_name());
   }
 
   void expectKeys(const json& object, const std::string& path, const std::string& what,
                   const std::vector<std::string>& allowed) const {
     for (auto it = object.begin(); it != object.end(); ++it) {
-      if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end())
-        continue;
+      if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
       const std::string near = nearestName(it.key(), allowed);
       fail(child(path, it.key()),
            "unknown key " + inQuotes(it.key()) + " in " + what +
@@ -254,17 +244,14 @@ class PlanParser {
   }
 
   double number(const json& value, const std::string& path) const {
-    if (!value.is_number())
-      fail(path, std::string("expected a number, got ") + value.type_name());
+    if (!value.is_number()) fail(path, std::string("expected a number, got ") + value.type_name());
     const double v = value.get<double>();
-    if (!std::isfinite(v))
-      fail(path, "number is not finite (" + value.dump() + ")");
+    if (!std::isfinite(v)) fail(path, "number is not finite (" + value.dump() + ")");
     return v;
   }
 
   std::string string(const json& value, const std::string& path) const {
-    if (!value.is_string())
-      fail(path, std::string("expected a string, got ") + value.type_name());
+    if (!value.is_string()) fail(path, std::string("expected a string, got ") + value.type_name());
     return value.get<std::string>();
   }
 
@@ -277,15 +264,13 @@ class PlanParser {
 
   int armIndex(const std::string& name, const std::string& path) const {
     const int index = scene_.armIndex(name);
-    if (index < 0)
-      fail(path, unknownName("arm", name, armNames_));
+    if (index < 0) fail(path, unknownName("arm", name, armNames_));
     return index;
   }
 
   int objectIndex(const std::string& name, const std::string& path) const {
     const int index = scene_.objectIndex(name);
-    if (index < 0)
-      fail(path, unknownName("object", name, objectNames_));
+    if (index < 0) fail(path, unknownName("object", name, objectNames_));
     return index;
   }
 
@@ -387,8 +372,7 @@ class PlanParser {
   }
 
   std::optional<HeldGrasp> parseHeld(const json& value, const std::string& path) const {
-    if (value.is_null())
-      return std::nullopt;
+    if (value.is_null()) return std::nullopt;
     expectObject(value, path, "null or {\"object\": name, \"grasp\": index}");
     expectKeys(value, path, "a holding entry", {"object", "grasp"});
     HeldGrasp held;
@@ -427,8 +411,7 @@ class PlanWriter {
     string(plan_.scene);
     out_ += ",\n  \"sequence\": [";
     for (std::size_t i = 0; i < plan_.sequence.size(); ++i) {
-      if (i)
-        out_ += ", ";
+      if (i) out_ += ", ";
       string(objectName(plan_.sequence[i], "sequence"));
     }
     out_ += "],\n  \"makespan\": ";
@@ -461,8 +444,7 @@ class PlanWriter {
   void string(const std::string& text) { out_ += json(text).dump(); }
 
   void number(double value, const std::string& what) {
-    if (!std::isfinite(value))
-      invalid(what + " is not finite");
+    if (!std::isfinite(value)) invalid(what + " is not finite");
     out_ += json(value).dump();
   }
 
@@ -481,8 +463,7 @@ class PlanWriter {
   void arms(const std::vector<int>& list, const std::string& what) {
     out_ += "[";
     for (std::size_t i = 0; i < list.size(); ++i) {
-      if (i)
-        out_ += ", ";
+      if (i) out_ += ", ";
       string(armName(list[i], what));
     }
     out_ += "]";
@@ -521,24 +502,21 @@ class PlanWriter {
     number(f.t, what + ".t");
     out_ += ", \"arms\": {";
     for (std::size_t a = 0; a < f.arms.size(); ++a) {
-      if (a)
-        out_ += ", ";
+      if (a) out_ += ", ";
       string(scene_.arms[a].name);
       out_ += ": ";
       triple(f.arms[a][0], f.arms[a][1], f.arms[a][2], what + ".arms");
     }
     out_ += "}, \"objects\": {";
     for (std::size_t o = 0; o < f.objects.size(); ++o) {
-      if (o)
-        out_ += ", ";
+      if (o) out_ += ", ";
       string(scene_.objects[o].name);
       out_ += ": ";
       triple(f.objects[o].x, f.objects[o].y, f.objects[o].theta, what + ".objects");
     }
     out_ += "}, \"holding\": {";
     for (std::size_t a = 0; a < f.holding.size(); ++a) {
-      if (a)
-        out_ += ", ";
+      if (a) out_ += ", ";
       string(scene_.arms[a].name);
       out_ += ": ";
       const auto& held = f.holding[a];
@@ -570,17 +548,14 @@ Plan parsePlan(const std::string& text, const std::string& sourceName, const Sce
 
 Plan readPlan(const std::string& path, const Scene& scene) {
   std::error_code error;
-  if (!std::filesystem::exists(path, error))
-    throw InputError(path, 0, 0, "no such file");
+  if (!std::filesystem::exists(path, error)) throw InputError(path, 0, 0, "no such file");
   if (std::filesystem::is_directory(path, error))
     throw InputError(path, 0, 0, "is a directory, not a plan file");
   std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError(path, 0, 0, "cannot open the file for reading");
+  if (!in) throw InputError(path, 0, 0, "cannot open the file for reading");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad())
-    throw InputError(path, 0, 0, "cannot read the file");
+  if (in.bad()) throw InputError(path, 0, 0, "cannot read the file");
   return parsePlan(text.str(), path, scene);
 }
 
@@ -591,12 +566,10 @@ std::string planToJson(const Plan& plan, const Scene& scene) {
 void writePlan(const Plan& plan, const Scene& scene, const std::string& path) {
   const std::string text = planToJson(plan, scene);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-    throw InputError(path, 0, 0, "cannot create the plan file");
+  if (!out) throw InputError(path, 0, 0, "cannot create the plan file");
   out << text;
   out.flush();
-  if (!out)
-    throw InputError(path, 0, 0, "cannot write the plan file");
+  if (!out) throw InputError(path, 0, 0, "cannot write the plan file");
 }
 
 }  // namespace mamp::sequencing

@@ -44,8 +44,7 @@ std::string num(double value) {
 std::string join(const std::vector<std::string>& parts, const char* separator) {
   std::string out;
   for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (i)
-      out += separator;
+    if (i) out += separator;
     out += parts[i];
   }
   return out;
@@ -144,8 +143,7 @@ class Validator {
       gripReference_.assign(scene_.arms.size(), 0.0);
       for (std::size_t k = 0; k < plan_.frames.size(); ++k) {
         checkFrame(static_cast<int>(k));
-        if (k + 1 < plan_.frames.size())
-          checkInterval(static_cast<int>(k));
+        if (k + 1 < plan_.frames.size()) checkInterval(static_cast<int>(k));
       }
       checkFirstHolds();
     }
@@ -180,8 +178,7 @@ class Validator {
     v.message = message();
     v.frame = frame;
     violations_.push_back(std::move(v));
-    if (step >= 0)
-      open_[key] = {violations_.size() - 1, step};
+    if (step >= 0) open_[key] = {violations_.size() - 1, step};
   }
 
   ValidationReport finish() {
@@ -189,8 +186,7 @@ class Validator {
                      [](const Violation& a, const Violation& b) { return a.t < b.t; });
     ValidationReport report;
     report.total = violations_.size();
-    for (const auto& v : violations_)
-      ++report.perKind[static_cast<std::size_t>(v.kind)];
+    for (const auto& v : violations_) ++report.perKind[static_cast<std::size_t>(v.kind)];
     if (options_.maxViolations > 0 && violations_.size() > options_.maxViolations)
       violations_.resize(options_.maxViolations);
     report.violations = std::move(violations_);
@@ -273,8 +269,7 @@ class Validator {
       ++count[object];
     }
     for (std::size_t o = 0; o < count.size(); ++o) {
-      if (count[o] == 1)
-        continue;
+      if (count[o] == 1) continue;
       add(ViolationKind::Sequence, 0.0, -1, -1, {objectName(static_cast<int>(o))}, [&] {
         return count[o] == 0 ? "the sequence does not list it"
                              : "the sequence lists it " + std::to_string(count[o]) +
@@ -285,8 +280,7 @@ class Validator {
 
   void checkEvents() {
     for (std::size_t i = 0; i < plan_.events.size(); ++i) {
-      if (!eventUsable_[i])
-        continue;
+      if (!eventUsable_[i]) continue;
       const PlanEvent& e = plan_.events[i];
       const std::vector<std::string> bodies = {objectName(e.object)};
       if (e.t < -timeTolerance_ || e.t > plan_.makespan + timeTolerance_)
@@ -300,8 +294,7 @@ class Validator {
                  " at t=" + num(e.t) + " comes after event " + std::to_string(i - 1) +
                  " at t=" + num(plan_.events[i - 1].t) + " (events must be sorted by time)";
         });
-      if (eventUsable_[i])
-        sortedEvents_.push_back(static_cast<int>(i));
+      if (eventUsable_[i]) sortedEvents_.push_back(static_cast<int>(i));
     }
     std::stable_sort(sortedEvents_.begin(), sortedEvents_.end(),
                      [&](int a, int b) { return plan_.events[a].t < plan_.events[b].t; });
@@ -317,8 +310,7 @@ class Validator {
       add(ViolationKind::FrameTiming, frames.front().t, 0, -1, {},
           [&] { return "the first frame is at t=" + num(frames.front().t) + ", not at 0"; });
     for (std::size_t k = 1; k < frames.size(); ++k) {
-      if (frames[k].t > frames[k - 1].t)
-        continue;
+      if (frames[k].t > frames[k - 1].t) continue;
       add(ViolationKind::FrameTiming, frames[k].t, static_cast<int>(k), static_cast<long>(2 * k),
           {}, [&] {
             return "frame " + std::to_string(k) + " at t=" + num(frames[k].t) +
@@ -408,8 +400,7 @@ class Validator {
       return !mask || (*mask)[i];
     };
     for (std::size_t o = 0; o < objects.size(); ++o) {
-      if (!moving(movingObjects, o))
-        continue;
+      if (!moving(movingObjects, o)) continue;
       const ObjectState& s = *objects[o];
       if (!scene_.workspace.contains(s.box) && !exact::polygonWithinBox(s.world, scene_.workspace))
         add(ViolationKind::OutsideWorkspace, t, where.frame, step,
@@ -419,10 +410,8 @@ class Validator {
                      num(s.box.min.y()) + " .. " + num(s.box.max.y()) + ")";
             });
       for (std::size_t b = 0; b < scene_.obstacles.size(); ++b) {
-        if (!s.box.overlaps(obstacleBoxes_[b]))
-          continue;
-        if (!exact::polygonsIntersect(s.world, scene_.obstacles[b].polygon))
-          continue;
+        if (!s.box.overlaps(obstacleBoxes_[b])) continue;
+        if (!exact::polygonsIntersect(s.world, scene_.obstacles[b].polygon)) continue;
         add(ViolationKind::ObjectObstacleCollision, t, where.frame, step,
             {objectName(static_cast<int>(o)), scene_.obstacles[b].name},
             [&] { return "the object touches or overlaps the obstacle " + where.text(); });
@@ -430,12 +419,9 @@ class Validator {
     }
     for (std::size_t i = 0; i < objects.size(); ++i) {
       for (std::size_t j = i + 1; j < objects.size(); ++j) {
-        if (!moving(movingObjects, i) && !moving(movingObjects, j))
-          continue;
-        if (!objects[i]->box.overlaps(objects[j]->box))
-          continue;
-        if (!exact::polygonsIntersect(objects[i]->world, objects[j]->world))
-          continue;
+        if (!moving(movingObjects, i) && !moving(movingObjects, j)) continue;
+        if (!objects[i]->box.overlaps(objects[j]->box)) continue;
+        if (!exact::polygonsIntersect(objects[i]->world, objects[j]->world)) continue;
         add(ViolationKind::ObjectObjectCollision, t, where.frame, step,
             {objectName(static_cast<int>(i)), objectName(static_cast<int>(j))},
             [&] { return "the objects touch or overlap " + where.text(); });
@@ -443,10 +429,8 @@ class Validator {
     }
     for (std::size_t a = 0; a < arms.size(); ++a) {
       for (std::size_t b = a + 1; b < arms.size(); ++b) {
-        if (!moving(movingArms, a) && !moving(movingArms, b))
-          continue;
-        if (!arms[a]->box.overlaps(arms[b]->box))
-          continue;
+        if (!moving(movingArms, a) && !moving(movingArms, b)) continue;
+        if (!arms[a]->box.overlaps(arms[b]->box)) continue;
         checkArmPair(t, where, step, static_cast<int>(a), *arms[a], static_cast<int>(b), *arms[b]);
       }
     }
@@ -456,10 +440,8 @@ class Validator {
                     const ArmState& sb) {
     for (int i = 0; i < 2; ++i) {
       for (int j = 0; j < 2; ++j) {
-        if (!sa.linkBoxes[i].overlaps(sb.linkBoxes[j]))
-          continue;
-        if (!exact::capsulesIntersect(sa.links[i], sb.links[j]))
-          continue;
+        if (!sa.linkBoxes[i].overlaps(sb.linkBoxes[j])) continue;
+        if (!exact::capsulesIntersect(sa.links[i], sb.links[j])) continue;
         add(ViolationKind::ArmArmCollision, t, where.frame, step, {armName(a), armName(b)}, [&] {
           const Capsule& ca = sa.links[i];
           const Capsule& cb = sb.links[j];
@@ -482,11 +464,9 @@ class Validator {
     const PlanFrame& f = plan_.frames[k];
     const Where where{k, false};
     std::vector<const ObjectState*> objects;
-    for (const auto& s : objectStates_[k])
-      objects.push_back(&s);
+    for (const auto& s : objectStates_[k]) objects.push_back(&s);
     std::vector<const ArmState*> arms;
-    for (const auto& s : armStates_[k])
-      arms.push_back(&s);
+    for (const auto& s : armStates_[k]) arms.push_back(&s);
     checkGeometry(f.t, where, objects, arms, nullptr, nullptr);
     checkHolding(k);
   }
@@ -497,8 +477,7 @@ class Validator {
     std::vector<std::vector<int>> holders(scene_.objects.size());
     for (std::size_t a = 0; a < scene_.arms.size(); ++a) {
       const auto& held = f.holding[a];
-      if (!held)
-        continue;
+      if (!held) continue;
       const int arm = static_cast<int>(a);
       holders[held->object].push_back(arm);
       const MovableObject& object = scene_.objects[held->object];
@@ -527,11 +506,9 @@ class Validator {
     for (std::size_t o = 0; o < holders.size(); ++o) {
       const MovableObject& object = scene_.objects[o];
       const auto& list = holders[o];
-      if (list.empty())
-        continue;
+      if (list.empty()) continue;
       std::vector<std::string> bodies = {object.name};
-      for (const int arm : list)
-        bodies.push_back(armName(arm));
+      for (const int arm : list) bodies.push_back(armName(arm));
       if (static_cast<int>(list.size()) > object.armsRequired)
         add(ViolationKind::HoldConflict, f.t, k, step, bodies, [&] {
           return std::to_string(list.size()) + " arms hold it at frame " + std::to_string(k) +
@@ -574,8 +551,7 @@ class Validator {
 
     // Objects move only when held, throughout, by as many arms as they take.
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
-      if (!moved(f0.objects[o], f1.objects[o]))
-        continue;
+      if (!moved(f0.objects[o], f1.objects[o])) continue;
       const int object = static_cast<int>(o);
       const MovableObject& obj = scene_.objects[o];
       const auto before = holdersOf(k, object);
@@ -588,8 +564,7 @@ class Validator {
         });
       } else if (static_cast<int>(before.size()) < obj.armsRequired) {
         std::vector<std::string> bodies = {obj.name};
-        for (const auto& [arm, grasp] : before)
-          bodies.push_back(armName(arm));
+        for (const auto& [arm, grasp] : before) bodies.push_back(armName(arm));
         add(ViolationKind::TooFewHolders, f0.t, k, step, bodies, [&] {
           return "the object moves " + where.text() + " held by " + std::to_string(before.size()) +
                  " arm" + (before.size() == 1 ? "" : "s") + ", but it takes " +
@@ -615,8 +590,7 @@ class Validator {
         const auto& v0 = objectStates_[k][o].world.vertices;
         const auto& v1 = objectStates_[k + 1][o].world.vertices;
         double d = 0.0;
-        for (std::size_t i = 0; i < v0.size(); ++i)
-          d = std::max(d, (v1[i] - v0[i]).norm());
+        for (std::size_t i = 0; i < v0.size(); ++i) d = std::max(d, (v1[i] - v0[i]).norm());
         if (d > limit)
           add(ViolationKind::FrameDensity, f0.t, k, step, {objectName(static_cast<int>(o))}, [&] {
             return "it moves up to " + num(d) + " " + where.text() + " (max_step " +
@@ -646,20 +620,16 @@ class Validator {
                                [&](int e, double t) { return plan_.events[e].t < t; });
     for (; it != sortedEvents_.end() && plan_.events[*it].t <= hi; ++it) {
       const PlanEvent& e = plan_.events[*it];
-      if (e.object != object)
-        continue;
-      if (lettingGo && e.type != EventType::Grasp && contains(e.fromArms, arm))
-        return true;
-      if (!lettingGo && e.type != EventType::Release && contains(e.toArms, arm))
-        return true;
+      if (e.object != object) continue;
+      if (lettingGo && e.type != EventType::Grasp && contains(e.fromArms, arm)) return true;
+      if (!lettingGo && e.type != EventType::Release && contains(e.toArms, arm)) return true;
     }
     return false;
   }
 
   void checkHoldChange(int arm, const std::optional<HeldGrasp>& before,
                        const std::optional<HeldGrasp>& after, int k, double ta, double tb) {
-    if (before == after)
-      return;
+    if (before == after) return;
     const std::string interval =
         k < 0 ? "in the first frame"
               : "between frames " + std::to_string(k) + " and " + std::to_string(k + 1);
@@ -685,16 +655,14 @@ class Validator {
   /// The interpolated states strictly between frames k and k + 1, at sub-steps small enough that
   /// nothing moves more than substepFraction * max_step from one checked state to the next.
   void checkBetween(int k) {
-    if (!densityUsable_)
-      return;
+    if (!densityUsable_) return;
     const PlanFrame& f0 = plan_.frames[k];
     const PlanFrame& f1 = plan_.frames[k + 1];
     std::vector<char> movingArms(scene_.arms.size(), 0), movingObjects(scene_.objects.size(), 0);
     double travel = 0.0;  // bound on how far any point travels along the interpolation
     bool any = false;
     for (std::size_t a = 0; a < scene_.arms.size(); ++a) {
-      if (f0.arms[a] == f1.arms[a])
-        continue;
+      if (f0.arms[a] == f1.arms[a]) continue;
       movingArms[a] = 1;
       any = true;
       travel = std::max(travel, maxLinkDisplacement(scene_.arms[a], f0.arms[a], f1.arms[a]));
@@ -702,22 +670,19 @@ class Validator {
     for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
       const Pose2& p0 = f0.objects[o];
       const Pose2& p1 = f1.objects[o];
-      if (p0.x == p1.x && p0.y == p1.y && p0.theta == p1.theta)
-        continue;
+      if (p0.x == p1.x && p0.y == p1.y && p0.theta == p1.theta) continue;
       movingObjects[o] = 1;
       any = true;
       travel =
           std::max(travel, (p1.position() - p0.position()).norm() +
                                objectRadii_[o] * std::abs(angleDifference(p0.theta, p1.theta)));
     }
-    if (!any)
-      return;
+    if (!any) return;
     const double resolution = options_.substepFraction * plan_.maxStep;
     const double wanted = std::ceil(travel / resolution);
     const int n =
         static_cast<int>(std::clamp(wanted, 1.0, static_cast<double>(options_.maxSubsteps)));
-    if (n <= 1)
-      return;
+    if (n <= 1) return;
 
     std::vector<ObjectState> objectScratch(scene_.objects.size());
     std::vector<ArmState> armScratch(scene_.arms.size());
@@ -771,32 +736,26 @@ const char* toString(ViolationKind kind) {
 std::string formatViolation(const Violation& v) {
   std::ostringstream out;
   out << std::fixed << std::setprecision(2) << "t=" << v.t << "  " << toString(v.kind);
-  if (!v.bodies.empty())
-    out << "  " << join(v.bodies, " / ");
+  if (!v.bodies.empty()) out << "  " << join(v.bodies, " / ");
   out << ": " << v.message;
-  if (v.tEnd > v.t)
-    out << " (until t=" << v.tEnd << ")";
+  if (v.tEnd > v.t) out << " (until t=" << v.tEnd << ")";
   return out.str();
 }
 
 std::vector<ViolationKind> ValidationReport::kinds() const {
   std::vector<ViolationKind> out;
   for (std::size_t i = 0; i < kViolationKindCount; ++i)
-    if (perKind[i] > 0)
-      out.push_back(static_cast<ViolationKind>(i));
+    if (perKind[i] > 0) out.push_back(static_cast<ViolationKind>(i));
   return out;
 }
 
 std::string ValidationReport::summary() const {
-  if (total == 0)
-    return "no violations";
+  if (total == 0) return "no violations";
   std::string out = std::to_string(total) + (total == 1 ? " violation: " : " violations: ");
   bool first = true;
   for (std::size_t i = 0; i < kViolationKindCount; ++i) {
-    if (perKind[i] == 0)
-      continue;
-    if (!first)
-      out += ", ";
+    if (perKind[i] == 0) continue;
+    if (!first) out += ", ";
     first = false;
     out += std::to_string(perKind[i]) + " " + kKindNames[i];
   }

@@ -17,14 +17,17 @@ std::pair<std::size_t, double> locate(const Motion& motion, double tau) {
   const auto& times = motion.times;
   if (tau <= 0.0 || times.size() < 2) return {0, 0.0};
   if (tau >= times.back()) return {times.size() - 2, 1.0};
-  const std::size_t w = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tau) - times.begin()) - 1;
+  const std::size_t w =
+      static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), tau) - times.begin()) -
+      1;
   const double span = times[w + 1] - times[w];
   return {w, span > 0.0 ? (tau - times[w]) / span : 1.0};
 }
 
 /// The arm configurations of a carry motion at local time `tau`: inverse kinematics at the
 /// interpolated object pose, so that every holder's wrist stays exactly on its grasp point.
-std::vector<ArmConfig> carryConfigs(const Scene& scene, const Motion& motion, std::size_t w, double f) {
+std::vector<ArmConfig> carryConfigs(const Scene& scene, const Motion& motion, std::size_t w,
+                                    double f) {
   std::vector<ArmConfig> configs;
   if (f <= 0.0) return motion.configs[w];
   if (f >= 1.0) return motion.configs[w + 1];
@@ -81,7 +84,9 @@ double Schedule::makespan() const {
   return end;
 }
 
-WorldState Schedule::stateAt(double t) const { return ScheduleTimeline(*this).stateAt(t); }
+WorldState Schedule::stateAt(double t) const {
+  return ScheduleTimeline(*this).stateAt(t);
+}
 
 ScheduleTimeline::ScheduleTimeline(const Schedule& schedule)
     : scene_(&schedule.scene()),
@@ -91,16 +96,21 @@ ScheduleTimeline::ScheduleTimeline(const Schedule& schedule)
     for (int arm : m.motion.arms) armMotions_[arm].push_back(&m);
     if (m.motion.kind == Motion::Kind::Carry) objectCarries_[m.motion.object].push_back(&m);
   }
-  const auto byStart = [](const ScheduledMotion* a, const ScheduledMotion* b) { return a->start < b->start; };
+  const auto byStart = [](const ScheduledMotion* a, const ScheduledMotion* b) {
+    return a->start < b->start;
+  };
   for (auto& list : armMotions_) std::stable_sort(list.begin(), list.end(), byStart);
   for (auto& list : objectCarries_) std::stable_sort(list.begin(), list.end(), byStart);
   for (const auto& e : schedule.events()) events_.emplace_back(schedule.eventTime(e), &e.event);
-  std::stable_sort(events_.begin(), events_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(events_.begin(), events_.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
-const ScheduledMotion* ScheduleTimeline::latestStarted(const std::vector<const ScheduledMotion*>& motions, double t) {
-  const auto it = std::upper_bound(motions.begin(), motions.end(), t,
-                                   [](double value, const ScheduledMotion* m) { return value < m->start; });
+const ScheduledMotion* ScheduleTimeline::latestStarted(
+    const std::vector<const ScheduledMotion*>& motions, double t) {
+  const auto it =
+      std::upper_bound(motions.begin(), motions.end(), t,
+                       [](double value, const ScheduledMotion* m) { return value < m->start; });
   return it == motions.begin() ? nullptr : *std::prev(it);
 }
 
@@ -138,7 +148,8 @@ bool ScheduleTimeline::objectMovesAt(int object, double t) const {
 WorldState ScheduleTimeline::stateAt(double t) const {
   WorldState state;
   for (int a = 0; a < static_cast<int>(scene_->arms.size()); ++a) state.arms.push_back(armAt(a, t));
-  for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o) state.objects.push_back(objectAt(o, t));
+  for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o)
+    state.objects.push_back(objectAt(o, t));
   state.holding.assign(scene_->arms.size(), std::nullopt);
   // Event and frame times come from different sums of the same durations: compare them with a
   // little slack, so that a grasp holds at its own instant and a release only after it.
@@ -156,7 +167,8 @@ std::vector<PlanEvent> Schedule::planEvents() const {
   std::vector<PlanEvent> out;
   for (const auto& e : events_)
     out.push_back({eventTime(e), e.event.type, e.event.object, e.event.fromArms, e.event.toArms});
-  std::stable_sort(out.begin(), out.end(), [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PlanEvent& a, const PlanEvent& b) { return a.t < b.t; });
   return out;
 }
 
@@ -169,16 +181,20 @@ double largestDisplacement(const Scene& scene, const WorldState& a, const WorldS
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i)
     for (const auto& v : scene.objects[i].polygon.vertices)
-      largest = std::max(largest, (transformPoint(a.objects[i], v) - transformPoint(b.objects[i], v)).norm());
+      largest = std::max(
+          largest, (transformPoint(a.objects[i], v) - transformPoint(b.objects[i], v)).norm());
   return largest;
 }
 
 namespace {
 
-PlanFrame toFrame(double t, const WorldState& state) { return {t, state.arms, state.objects, state.holding}; }
+PlanFrame toFrame(double t, const WorldState& state) {
+  return {t, state.arms, state.objects, state.holding};
+}
 
-void fillBetween(const Scene& scene, const ScheduleTimeline& schedule, double maxStep, double ta, const WorldState& a,
-                 double tb, const WorldState& b, int depth, std::vector<PlanFrame>& frames) {
+void fillBetween(const Scene& scene, const ScheduleTimeline& schedule, double maxStep, double ta,
+                 const WorldState& a, double tb, const WorldState& b, int depth,
+                 std::vector<PlanFrame>& frames) {
   if (depth > 40 || tb - ta < 1e-9 || largestDisplacement(scene, a, b) <= maxStep) return;
   const double tm = 0.5 * (ta + tb);
   const WorldState m = schedule.stateAt(tm);

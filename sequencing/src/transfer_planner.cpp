@@ -41,7 +41,8 @@ EventType switchType(const Grasp& from, const Grasp& to) {
   std::sort(b.begin(), b.end());
   if (a != b) return EventType::Handoff;
   for (const auto& h : from.holds)
-    if (h.graspPoint != TransferPlanner::graspPointOf(to, h.arm)) return from.holds.size() > 1 ? EventType::Swap : EventType::Regrasp;
+    if (h.graspPoint != TransferPlanner::graspPointOf(to, h.arm))
+      return from.holds.size() > 1 ? EventType::Swap : EventType::Regrasp;
   return EventType::Regrasp;  // same points, another elbow branch
 }
 
@@ -61,7 +62,8 @@ int TransferPlanner::holdIndex(const Grasp& grasp, int arm) {
 
 class TransferPlanner::Builder {
  public:
-  Builder(const TransferPlanner& owner, int object, const std::vector<ObjectPlacement>& world, TransferOutcome& out)
+  Builder(const TransferPlanner& owner, int object, const std::vector<ObjectPlacement>& world,
+          TransferOutcome& out)
       : owner_(owner),
         geometry_(*owner.geometry_),
         scene_(geometry_.scene()),
@@ -116,16 +118,17 @@ class TransferPlanner::Builder {
     // two checked states the object moves at most that step, so a grasp valid at one is still
     // reachable at the next, and the path never jumps a gap between two arms' reaches.
     const double margin = owner_.step_;
-    auto si = makeObjectSpaceInformation(geometry, object, world_, {owner_.config_.planning.collisionStep},
-                                         {[geometry, object, rest, margin](const Pose2& pose) {
-                                           return isGraspable(*geometry, object, pose, rest, margin);
-                                         }});
+    auto si = makeObjectSpaceInformation(
+        geometry, object, world_, {owner_.config_.planning.collisionStep},
+        {[geometry, object, rest, margin](const Pose2& pose) {
+          return isGraspable(*geometry, object, pose, rest, margin);
+        }});
     ob::ScopedState<> start(si), goal(si);
     setPose(start.get(), scene_.objects[object_].initial);
     setPose(goal.get(), *scene_.objects[object_].goal);
-    const auto outcome =
-        planners::solvePathQuery(si, start.get(), goal.get(), owner_.config_.planning.objectPlanner,
-                                 {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
+    const auto outcome = planners::solvePathQuery(
+        si, start.get(), goal.get(), owner_.config_.planning.objectPlanner,
+        {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
     if (!outcome.solved)
       return fail("no graspable path for " + name() + ": " + planners::describeOutcome(outcome));
     for (const auto* state : outcome.path->getStates()) waypoints_.push_back(poseOf(state));
@@ -139,11 +142,13 @@ class TransferPlanner::Builder {
     for (std::size_t i = 1; i < waypoints_.size(); ++i) {
       const Pose2& a = waypoints_[i - 1];
       const Pose2& b = waypoints_[i];
-      const double travel = (b.position() - a.position()).norm() + radius * std::abs(angleDifference(a.theta, b.theta));
+      const double travel = (b.position() - a.position()).norm() +
+                            radius * std::abs(angleDifference(a.theta, b.theta));
       const int n = std::max(1, static_cast<int>(std::ceil(travel / spacing)));
       for (int k = 1; k <= n; ++k) poses_.push_back(interpolate(a, b, static_cast<double>(k) / n));
     }
-    configs_.assign(grasps_.size(), std::vector<std::optional<std::vector<ArmConfig>>>(poses_.size()));
+    configs_.assign(grasps_.size(),
+                    std::vector<std::optional<std::vector<ArmConfig>>>(poses_.size()));
     known_.assign(grasps_.size(), std::vector<char>(poses_.size(), 0));
     segment_.assign(grasps_.size(), std::vector<signed char>(poses_.size(), -1));
     intervals_.clear();
@@ -160,7 +165,8 @@ class TransferPlanner::Builder {
 
   /// Points between samples i and i + 1 at which the arms of grasp g move at most one step
   /// apart (bisecting the object's motion), or nothing when the grasp fails in between.
-  std::optional<std::vector<std::pair<Pose2, std::vector<ArmConfig>>>> refine(int g, std::size_t i) {
+  std::optional<std::vector<std::pair<Pose2, std::vector<ArmConfig>>>> refine(int g,
+                                                                              std::size_t i) {
     std::vector<std::pair<Pose2, std::vector<ArmConfig>>> points;
     const auto& a = configsAt(g, i);
     const auto& b = configsAt(g, i + 1);
@@ -170,7 +176,8 @@ class TransferPlanner::Builder {
   }
 
   bool bisect(int g, const Pose2& pa, const std::vector<ArmConfig>& a, const Pose2& pb,
-              const std::vector<ArmConfig>& b, int depth, std::vector<std::pair<Pose2, std::vector<ArmConfig>>>& out) {
+              const std::vector<ArmConfig>& b, int depth,
+              std::vector<std::pair<Pose2, std::vector<ArmConfig>>>& out) {
     if (armsDisplacement(scene_, grasps_[g], a, b) <= owner_.step_) return true;
     if (depth >= 12) return false;  // a singularity: the arms would jump
     const Pose2 mid = interpolate(pa, pb, 0.5);
@@ -210,7 +217,8 @@ class TransferPlanner::Builder {
       // Switch as late as possible (just before the grasp fails), to the grasp valid longest.
       int next = -1;
       std::size_t at = 0, nextEnd = 0;
-      for (std::size_t s = current.to + 1; s-- > current.from + (intervals_.size() > 1 ? 1 : 0) && next < 0;) {
+      for (std::size_t s = current.to + 1;
+           s-- > current.from + (intervals_.size() > 1 ? 1 : 0) && next < 0;) {
         for (int g = 0; g < static_cast<int>(grasps_.size()); ++g) {
           if (g == current.grasp || !configsAt(g, s)) continue;
           const std::size_t end = runEnd(g, s);
@@ -219,9 +227,11 @@ class TransferPlanner::Builder {
       }
       if (next < 0) {
         const Pose2& p = poses_[current.to];
-        return fail("no grasp of " + name() + " takes over from " + describe(scene_, grasps_[current.grasp]) +
-                    " near (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                    "): the path crosses from one arm's reach to another's where they do not overlap");
+        return fail(
+            "no grasp of " + name() + " takes over from " +
+            describe(scene_, grasps_[current.grasp]) + " near (" + std::to_string(p.x) + ", " +
+            std::to_string(p.y) +
+            "): the path crosses from one arm's reach to another's where they do not overlap");
       }
       intervals_.back().to = at;
       intervals_.push_back({next, at, nextEnd});
@@ -232,21 +242,23 @@ class TransferPlanner::Builder {
 
   bool transit(int arm, const ArmConfig& target) {
     if (jointTravelTime(current_[arm], target, 1.0) < 1e-12) return true;
-    auto si = makeArmSpaceInformation(owner_.geometry_, arm, current_, {owner_.config_.planning.collisionStep});
+    auto si = makeArmSpaceInformation(owner_.geometry_, arm, current_,
+                                      {owner_.config_.planning.collisionStep});
     ob::ScopedState<> start(si), goal(si);
     setArmConfig(start.get(), current_[arm]);
     setArmConfig(goal.get(), target);
     ++out_.armQueries;
-    const auto outcome =
-        planners::solvePathQuery(si, start.get(), goal.get(), owner_.config_.planning.armPlanner,
-                                 {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
+    const auto outcome = planners::solvePathQuery(
+        si, start.get(), goal.get(), owner_.config_.planning.armPlanner,
+        {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
     if (!outcome.solved)
-      return fail("no transit path for " + scene_.arms[arm].name + " while moving " + name() + ": " +
-                  planners::describeOutcome(outcome));
+      return fail("no transit path for " + scene_.arms[arm].name + " while moving " + name() +
+                  ": " + planners::describeOutcome(outcome));
     Motion motion;
     motion.kind = Motion::Kind::Transit;
     motion.arms = {arm};
-    for (const auto* state : outcome.path->getStates()) motion.configs.push_back({armConfigOf(state)});
+    for (const auto* state : outcome.path->getStates())
+      motion.configs.push_back({armConfigOf(state)});
     motion.configs.back() = {target};  // exact, not re-wrapped
     timeMotion(motion, owner_.config_.maxJointSpeed);
     items().push_back({motion, std::nullopt});
@@ -285,7 +297,8 @@ class TransferPlanner::Builder {
     for (std::size_t i = interval.from; i <= interval.to; ++i) {
       if (i > interval.from) {
         const auto between = refine(interval.grasp, i - 1);
-        if (!between) return fail("internal: grasp interval of " + name() + " broke while building it");
+        if (!between)
+          return fail("internal: grasp interval of " + name() + " broke while building it");
         for (const auto& [pose, configs] : *between) {
           motion.objectPoses.push_back(pose);
           motion.configs.push_back(configs);
@@ -296,11 +309,13 @@ class TransferPlanner::Builder {
     }
     // Inverse kinematics on a fixed elbow branch is continuous: assert it stayed so.
     for (std::size_t w = 1; w < motion.configs.size(); ++w)
-      if (armsDisplacement(scene_, motion.grasp, motion.configs[w - 1], motion.configs[w]) > owner_.step_ * (1 + 1e-9))
+      if (armsDisplacement(scene_, motion.grasp, motion.configs[w - 1], motion.configs[w]) >
+          owner_.step_ * (1 + 1e-9))
         return fail("internal: discontinuous carrying motion for " + name());
     timeMotion(motion, owner_.config_.maxJointSpeed);
     items().push_back({motion, std::nullopt});
-    for (std::size_t k = 0; k < motion.arms.size(); ++k) current_[motion.arms[k]] = motion.finalConfig(k);
+    for (std::size_t k = 0; k < motion.arms.size(); ++k)
+      current_[motion.arms[k]] = motion.finalConfig(k);
     return true;
   }
 
@@ -324,9 +339,11 @@ class TransferPlanner::Builder {
       const Grasp& next = grasps_[nextInterval.grasp];
       std::vector<ArmHold> releasing, taking;
       for (const auto& h : held.holds)
-        if (std::find(next.holds.begin(), next.holds.end(), h) == next.holds.end()) releasing.push_back(h);
+        if (std::find(next.holds.begin(), next.holds.end(), h) == next.holds.end())
+          releasing.push_back(h);
       for (const auto& h : next.holds)
-        if (std::find(held.holds.begin(), held.holds.end(), h) == held.holds.end()) taking.push_back(h);
+        if (std::find(held.holds.begin(), held.holds.end(), h) == held.holds.end())
+          taking.push_back(h);
       event(EventType::Release, armsOf(releasing), nullptr);
       for (int arm : sortedArms(releasing))
         if (!transit(arm, rest_[arm])) return false;

@@ -63,12 +63,10 @@ void expectCleanExit(const CommandResult& r) {
 std::pair<unsigned, unsigned> pngSize(const std::string& png) {
   const auto word = [&](std::size_t at) {
     unsigned v = 0;
-    for (std::size_t i = 0; i < 4; ++i)
-      v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
     return v;
   };
-  if (png.size() < 24 || png.compare(12, 4, "IHDR") != 0)
-    return {0, 0};
+  if (png.size() < 24 || png.compare(12, 4, "IHDR") != 0) return {0, 0};
   return {word(16), word(20)};
 }
 

@@ -12,7 +12,9 @@
 namespace mamp::test {
 namespace {
 
-std::string scene(const std::string& name) { return sourcePath("scenes/" + name); }
+std::string scene(const std::string& name) {
+  return sourcePath("scenes/" + name);
+}
 
 nlohmann::json readJson(const std::string& path) {
   std::ifstream in(path);
@@ -52,9 +54,7 @@ TEST(CliPlan, ExitsThreeWhenAPreliminaryCheckFails) {
 
 TEST(CliPlan, ExitsTwoOnABadConfiguration) {
   const std::string dir = temporaryDirectory();
-  {
-    std::ofstream(dir + "/bad.yaml") << "object_planner: {type: RRTConnect, rnage: 1}\n";
-  }
+  { std::ofstream(dir + "/bad.yaml") << "object_planner: {type: RRTConnect, rnage: 1}\n"; }
   const auto result = runMamp("plan " + scene("one_arm.yaml") + " --config " + dir + "/bad.yaml");
   EXPECT_EQ(result.exitCode, 2) << result.output;
   EXPECT_NE(result.output.find(dir + "/bad.yaml:1:"), std::string::npos) << result.output;
@@ -65,7 +65,8 @@ TEST(CliPlan, ExitsTwoOnABadConfiguration) {
 
 TEST(CliPlan, NoParallelizeGivesTheSequentialPlan) {
   const std::string dir = temporaryDirectory();
-  const auto sequential = runMamp("plan " + scene("handoff.yaml") + " --no-parallelize -o " + dir + "/s.json");
+  const auto sequential =
+      runMamp("plan " + scene("handoff.yaml") + " --no-parallelize -o " + dir + "/s.json");
   ASSERT_EQ(sequential.exitCode, 0) << sequential.output;
   const auto parallel = runMamp("plan " + scene("handoff.yaml") + " -o " + dir + "/p.json");
   ASSERT_EQ(parallel.exitCode, 0) << parallel.output;
@@ -79,7 +80,8 @@ TEST(CliPlan, NoParallelizeGivesTheSequentialPlan) {
 
 TEST(CliPlan, RepeatsExactlyForTheSameSeedInSeparateProcesses) {
   const std::string dir = temporaryDirectory();
-  const std::string args = "plan " + scene("koga1992.yaml") + " --config " + sourcePath("configs/rrtconnect.yaml");
+  const std::string args =
+      "plan " + scene("koga1992.yaml") + " --config " + sourcePath("configs/rrtconnect.yaml");
   ASSERT_EQ(runMamp(args + " --seed 7 -o " + dir + "/a.json").exitCode, 0);
   ASSERT_EQ(runMamp(args + " --seed 7 -o " + dir + "/b.json").exitCode, 0);
   auto a = readJson(dir + "/a.json"), b = readJson(dir + "/b.json");

@@ -51,16 +51,14 @@ double area(const Polygon& polygon) {
 
 double obstacleArea(const Scene& scene) {
   double total = 0.0;
-  for (const auto& obstacle : scene.obstacles)
-    total += area(obstacle.polygon);
+  for (const auto& obstacle : scene.obstacles) total += area(obstacle.polygon);
   return total;
 }
 
 int obstaclesContaining(const Scene& scene, const Vec2& point) {
   int count = 0;
   for (const auto& obstacle : scene.obstacles)
-    if (exact::pointInPolygon(point, obstacle.polygon))
-      ++count;
+    if (exact::pointInPolygon(point, obstacle.polygon)) ++count;
   return count;
 }
 
@@ -192,16 +190,12 @@ std::string writeTiltedPrism(const std::string& path, const std::vector<Polygon>
   int next = 1;
   for (const auto& face : faces) {
     const int n = static_cast<int>(face.size());
-    for (const auto& v : face.vertices)
-      out << "v " << v.x() << " " << v.y() << " 0\n";
-    for (const auto& v : face.vertices)
-      out << "v " << v.x() << " " << v.y() + shift << " 1\n";
+    for (const auto& v : face.vertices) out << "v " << v.x() << " " << v.y() << " 0\n";
+    for (const auto& v : face.vertices) out << "v " << v.x() << " " << v.y() + shift << " 1\n";
     out << "f";
-    for (int i = n - 1; i >= 0; --i)
-      out << " " << next + i;
+    for (int i = n - 1; i >= 0; --i) out << " " << next + i;
     out << "\nf";
-    for (int i = 0; i < n; ++i)
-      out << " " << next + n + i;
+    for (int i = 0; i < n; ++i) out << " " << next + n + i;
     out << "\n";
     for (int i = 0; i < n; ++i) {
       const int j = (i + 1) % n;
@@ -274,11 +268,9 @@ TEST(OmplAppSplitHoles, PiecesAreSimpleDisjointAndCoverThePolygon) {
                    Polygon{{{5, 2}, {5, 8}, {6, 8}, {6, 3}, {8, 3}, {8, 2}}}};
   const double expectedArea = 100.0 - 4.0 - 4.0 - 8.0;
   const auto inPolygon = [&](const Vec2& p) {
-    if (!inBox(p, 0, 0, 10, 10))
-      return false;
+    if (!inBox(p, 0, 0, 10, 10)) return false;
     for (const auto& hole : polygon.holes)
-      if (containsPoint(hole, p))
-        return false;
+      if (containsPoint(hole, p)) return false;
     return true;
   };
   const auto pieces = splitHoles(polygon);
@@ -292,12 +284,9 @@ TEST(OmplAppSplitHoles, PiecesAreSimpleDisjointAndCoverThePolygon) {
   int mismatches = 0, overlaps = 0;
   forSamples(-0.5, -0.5, 10.5, 10.5, 150, [&](const Vec2& p) {
     int inside = 0;
-    for (const auto& piece : pieces)
-      inside += containsPoint(piece, p) ? 1 : 0;
-    if ((inside > 0) != inPolygon(p))
-      ++mismatches;
-    if (inside > 1)
-      ++overlaps;
+    for (const auto& piece : pieces) inside += containsPoint(piece, p) ? 1 : 0;
+    if ((inside > 0) != inPolygon(p)) ++mismatches;
+    if (inside > 1) ++overlaps;
   });
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(overlaps, 0);
@@ -378,10 +367,8 @@ TEST(OmplAppImport, HoleWorldObstaclesAreTheFootprintWithTheHoleFree) {
   int mismatches = 0, overlaps = 0;
   forSamples(0, 0, 12, 10, 120, [&](const Vec2& p) {
     const int n = obstaclesContaining(scene, p);
-    if ((n > 0) != expected(p))
-      ++mismatches;
-    if (n > 1)
-      ++overlaps;
+    if ((n > 0) != expected(p)) ++mismatches;
+    if (n > 1) ++overlaps;
   });
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(overlaps, 0);

@@ -38,7 +38,8 @@ std::string python(const std::string& code) {
   const std::string script = test::temporaryDirectory() + "/check.py";
   std::ofstream(script) << code;
   const std::string command =
-      std::string(fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3") + " " + script + " 2>&1";
+      std::string(fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3") + " " + script +
+      " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string out;
   char buffer[512];
@@ -49,7 +50,8 @@ std::string python(const std::string& code) {
 
 TEST(BenchSuite, LoadsTheShippedSuites) {
   for (const char* name : {"object_queries", "arm_queries", "infeasible_queries", "pipeline"}) {
-    const Suite suite = loadSuite(test::sourcePath(std::string("benchmarks/suites/") + name + ".yaml"));
+    const Suite suite =
+        loadSuite(test::sourcePath(std::string("benchmarks/suites/") + name + ".yaml"));
     EXPECT_EQ(suite.name, name);
     if (suite.kind == Suite::Kind::Ompl) {
       EXPECT_FALSE(suite.planners.empty());
@@ -78,13 +80,17 @@ TEST(BenchSuite, RejectsBadSuitesAtTheirPlace) {
   };
   expectError("name: x\nkind: ompl\nplanners: [pf]\nqueris: []\n", 4, "did you mean 'queries'");
   expectError("name: x\nkind: grid\n", 2, "ompl or pipeline");
-  expectError("name: x\nkind: ompl\nplanners: [pf]\nruns: 0\nqueries: [{scene: a.yaml, object: B}]\n", 4, "runs");
+  expectError(
+      "name: x\nkind: ompl\nplanners: [pf]\nruns: 0\nqueries: [{scene: a.yaml, object: B}]\n", 4,
+      "runs");
   expectError("name: x\nkind: ompl\nplanners: [pf]\n", 1, "no queries");
-  expectError("name: x\nkind: ompl\nplanners: [pf]\nqueries: [{scene: a.yaml}]\n", 4, "needs 'object'");
+  expectError("name: x\nkind: ompl\nplanners: [pf]\nqueries: [{scene: a.yaml}]\n", 4,
+              "needs 'object'");
 }
 
 TEST(BenchSuite, UnknownPlannersAndParametersAreReportedWhenUsed) {
-  const Suite suite = loadSuite(writeSuite("name: x\nkind: ompl\nplanners: [RRTConect]\nqueries: [{scene: a, object: B}]\n"));
+  const Suite suite = loadSuite(
+      writeSuite("name: x\nkind: ompl\nplanners: [RRTConect]\nqueries: [{scene: a, object: B}]\n"));
   EXPECT_EQ(suite.planners.front().spec.type, "RRTConect");  // checked by the runner, with the list
 }
 
@@ -109,8 +115,9 @@ TEST(BenchSuite, RandomWorldsRepeatForASeedAndKeepStartAndGoalFree) {
 
 TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
   const std::string out = test::temporaryDirectory() + "/tiny";
-  const auto result = test::runMamp("bench " + test::sourcePath("tests/data/bench/tiny_suite.yaml") + " -o " + out +
-                                    " -q --no-plots");
+  const auto result =
+      test::runMamp("bench " + test::sourcePath("tests/data/bench/tiny_suite.yaml") + " -o " + out +
+                    " -q --no-plots");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   // One OMPL log per query, and the database ompl_benchmark_statistics made from them.
   int logs = 0;
@@ -119,7 +126,9 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
   ASSERT_TRUE(fs::exists(fs::path(out) / "benchmark.db")) << result.output;
   const std::string counts = python(
       "import sqlite3\n"
-      "db = sqlite3.connect('" + out + "/benchmark.db')\n"
+      "db = sqlite3.connect('" +
+      out +
+      "/benchmark.db')\n"
       "print(db.execute('select count(*) from experiments').fetchone()[0])\n"
       "print(db.execute('select count(*) from runs').fetchone()[0])\n"
       "print(sorted(r[0] for r in db.execute('select distinct name from plannerConfigs')))\n"
@@ -143,7 +152,8 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
     ASSERT_EQ(q["planners"].size(), 2u);
     for (const auto& p : q["planners"]) {
       ASSERT_EQ(p["runs"].size(), 2u);
-      for (const auto& r : p["runs"]) EXPECT_TRUE(r["solved"].get<bool>()) << q["label"] << " " << p["label"];
+      for (const auto& r : p["runs"])
+        EXPECT_TRUE(r["solved"].get<bool>()) << q["label"] << " " << p["label"];
     }
   }
   // OBJ_3's query cannot go straight: PotentialField searches, and its expanded cells are recorded.
@@ -153,14 +163,16 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
   text << report.rdbuf();
   EXPECT_NE(text.str().find("| pf | 100 %"), std::string::npos) << text.str();
   EXPECT_NE(text.str().find("## Planners"), std::string::npos);
-  EXPECT_NE(text.str().find("range="), std::string::npos);  // RRTConnect's parameters, SelfConfig's range
+  EXPECT_NE(text.str().find("range="),
+            std::string::npos);  // RRTConnect's parameters, SelfConfig's range
 }
 
 TEST(BenchCommand, ShardsSplitTheWorkAndMergeIntoOneReport) {
   const std::string out = test::temporaryDirectory() + "/sharded";
   const std::string suite = test::sourcePath("tests/data/bench/tiny_suite.yaml");
   for (const char* shard : {"1/2", "2/2"}) {
-    const auto part = test::runMamp("bench " + suite + " -o " + out + " -q --no-plots --runs 1 --shard " + shard);
+    const auto part =
+        test::runMamp("bench " + suite + " -o " + out + " -q --no-plots --runs 1 --shard " + shard);
     ASSERT_EQ(part.exitCode, 0) << part.output;
   }
   const auto first = readJson(fs::path(out) / "results-part-1-of-2.json");
@@ -177,8 +189,9 @@ TEST(BenchCommand, ShardsSplitTheWorkAndMergeIntoOneReport) {
 
 TEST(BenchCommand, PipelineSuiteWritesJsonAndCsvOfValidatedPlans) {
   const std::string out = test::temporaryDirectory() + "/pipeline";
-  const auto result = test::runMamp("bench " + test::sourcePath("tests/data/bench/tiny_pipeline.yaml") + " -o " + out +
-                                    " -q --no-plots");
+  const auto result =
+      test::runMamp("bench " + test::sourcePath("tests/data/bench/tiny_pipeline.yaml") + " -o " +
+                    out + " -q --no-plots");
   ASSERT_EQ(result.exitCode, 0) << result.output;
   const auto records = readJson(fs::path(out) / "pipeline.json");
   ASSERT_EQ(records.size(), 4u);  // 2 scenes x 1 configuration x 2 runs

@@ -100,10 +100,8 @@ TEST(ArmKinematicsTest, InverseKinematicsRoundTripOnBothBranches) {
     const double inner = std::abs(arm.link1 - arm.link2), outer = arm.link1 + arm.link2;
     // Radii spread over the annulus, some within 1e-9 of its rims.
     double r = uniform(rng, inner, outer);
-    if (k % 50 == 0)
-      r = outer - 1e-10;
-    if (k % 50 == 1)
-      r = inner + 1e-10;
+    if (k % 50 == 0) r = outer - 1e-10;
+    if (k % 50 == 1) r = inner + 1e-10;
     const Vec2 target = arm.base + r * rotate(Vec2::UnitX(), uniform(rng, -kPi, kPi));
     const double phi = uniform(rng, -3 * kPi, 3 * kPi);
     ASSERT_TRUE(canReach(arm, target));
@@ -152,8 +150,7 @@ TEST(ArmKinematicsTest, UnreachablePointsHaveNoSolution) {
   std::mt19937 rng(8);
   for (int k = 0; k < 2000; ++k) {
     Arm arm = randomArm(rng);
-    if (std::abs(arm.link1 - arm.link2) < 0.1)
-      arm.link2 = arm.link1 + 0.5 + uniform(rng, 0.0, 2.0);
+    if (std::abs(arm.link1 - arm.link2) < 0.1) arm.link2 = arm.link1 + 0.5 + uniform(rng, 0.0, 2.0);
     const double inner = std::abs(arm.link1 - arm.link2), outer = arm.link1 + arm.link2;
     const Vec2 direction = rotate(Vec2::UnitX(), uniform(rng, -kPi, kPi));
     const Vec2 far = arm.base + (outer * (1.0 + uniform(rng, 1e-6, 1.0))) * direction;
@@ -184,8 +181,7 @@ TEST(ArmKinematicsTest, CanReachIsTheAnnulus) {
   for (int k = 0; k < 5000; ++k) {
     const Vec2 p(uniform(rng, -9, 11), uniform(rng, -9, 11));
     const double d = (p - arm.base).norm();
-    if (std::abs(d - 2.0) < 1e-6 || std::abs(d - 8.0) < 1e-6)
-      continue;
+    if (std::abs(d - 2.0) < 1e-6 || std::abs(d - 8.0) < 1e-6) continue;
     EXPECT_EQ(canReach(arm, p), d >= 2.0 && d <= 8.0) << p.transpose();
   }
 }
@@ -218,8 +214,7 @@ TEST(ArmKinematicsTest, InterpolateTakesShortestArcs) {
 /// Position of the point at arc length s along the arm (link 1 for s <= l1, then link 2).
 Vec2 armPoint(const Arm& arm, const ArmConfig& q, double s) {
   const ArmPose pose = forwardKinematics(arm, q);
-  if (s <= arm.link1)
-    return pose.base + (s / arm.link1) * (pose.elbow - pose.base);
+  if (s <= arm.link1) return pose.base + (s / arm.link1) * (pose.elbow - pose.base);
   return pose.elbow + ((s - arm.link1) / arm.link2) * (pose.wrist - pose.elbow);
 }
 
@@ -232,8 +227,7 @@ TEST(ArmKinematicsTest, MaxLinkDisplacementBoundsEveryLinkPoint) {
     const ArmConfig from = randomConfig(rng);
     ArmConfig to = randomConfig(rng);
     if (k % 3 == 0) {  // small motions as well as large ones
-      for (int j = 0; j < 3; ++j)
-        to[j] = from[j] + uniform(rng, -0.05, 0.05);
+      for (int j = 0; j < 3; ++j) to[j] = from[j] + uniform(rng, -0.05, 0.05);
     }
     const double bound = maxLinkDisplacement(arm, from, to);
     ASSERT_GE(bound, 0.0);
@@ -247,8 +241,7 @@ TEST(ArmKinematicsTest, MaxLinkDisplacementBoundsEveryLinkPoint) {
         ASSERT_LE(moved, bound + 1e-9) << "pair " << k << " step " << step << " s " << s;
       }
     }
-    if (largest > 1e-6)
-      tightest = std::min(tightest, bound / largest);
+    if (largest > 1e-6) tightest = std::min(tightest, bound / largest);
   }
   EXPECT_GE(tightest, 1.0 - 1e-9);
   // The bound is symmetric and ignores the wrist joint.

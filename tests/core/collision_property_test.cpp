@@ -71,8 +71,7 @@ struct Body {
 std::vector<double> spreadAngles(std::mt19937& rng, int n, double jitter) {
   std::vector<double> angles(n);
   const double start = uniform(rng, 0.0, kTwoPi);
-  for (int i = 0; i < n; ++i)
-    angles[i] = start + kTwoPi * (i + uniform(rng, -jitter, jitter)) / n;
+  for (int i = 0; i < n; ++i) angles[i] = start + kTwoPi * (i + uniform(rng, -jitter, jitter)) / n;
   return angles;
 }
 
@@ -86,10 +85,8 @@ Body randomConvex(std::mt19937& rng, double size) {
   for (double t : angles)
     polygon.vertices.push_back(offset + rotate({a * std::cos(t), b * std::sin(t)}, turn));
   const double radius = boundingRadius(polygon, Vec2::Zero());
-  for (auto& v : polygon.vertices)
-    v *= size / radius;
-  if (uniformInt(rng, 0, 1) == 1)
-    std::reverse(polygon.vertices.begin(), polygon.vertices.end());
+  for (auto& v : polygon.vertices) v *= size / radius;
+  if (uniformInt(rng, 0, 1) == 1) std::reverse(polygon.vertices.begin(), polygon.vertices.end());
   return {polygon, centroid(polygon), size, true};
 }
 
@@ -101,10 +98,8 @@ Body randomStar(std::mt19937& rng, double size) {
   for (double t : angles)
     polygon.vertices.push_back(uniform(rng, 0.3, 1.0) * Vec2(std::cos(t), std::sin(t)));
   const double radius = boundingRadius(polygon, Vec2::Zero());
-  for (auto& v : polygon.vertices)
-    v *= size / radius;
-  if (uniformInt(rng, 0, 1) == 1)
-    std::reverse(polygon.vertices.begin(), polygon.vertices.end());
+  for (auto& v : polygon.vertices) v *= size / radius;
+  if (uniformInt(rng, 0, 1) == 1) std::reverse(polygon.vertices.begin(), polygon.vertices.end());
   return {polygon, Vec2::Zero(), size, isConvex(polygon)};
 }
 
@@ -112,16 +107,14 @@ Body randomBody(std::mt19937& rng) {
   const double size = logUniform(rng, 0.2, 5.0);
   for (;;) {
     Body body = uniformInt(rng, 0, 1) == 0 ? randomConvex(rng, size) : randomStar(rng, size);
-    if (!exact::polygonDefect(body.polygon))
-      return body;
+    if (!exact::polygonDefect(body.polygon)) return body;
   }
 }
 
 /// The body shrunk by `depth` (Boost.Geometry buffer with a negative distance), as world polygons.
 std::vector<Polygon> eroded(const Polygon& worldPolygon, double depth) {
   BgPolygon in;
-  for (const auto& p : worldPolygon.vertices)
-    bg::append(in.outer(), BgPoint(p.x(), p.y()));
+  for (const auto& p : worldPolygon.vertices) bg::append(in.outer(), BgPoint(p.x(), p.y()));
   bg::correct(in);
   BgMultiPolygon out;
   bg::buffer(in, out, bg::strategy::buffer::distance_symmetric<double>(-depth),
@@ -133,8 +126,7 @@ std::vector<Polygon> eroded(const Polygon& worldPolygon, double depth) {
     const auto& ring = piece.outer();
     for (std::size_t i = 0; i + 1 < ring.size(); ++i)
       polygon.vertices.emplace_back(ring[i].x(), ring[i].y());
-    if (polygon.size() >= 3)
-      pieces.push_back(polygon);
+    if (polygon.size() >= 3) pieces.push_back(polygon);
   }
   return pieces;
 }
@@ -144,8 +136,7 @@ std::vector<Polygon> eroded(const Polygon& worldPolygon, double depth) {
 bool overlapBeyond(const Polygon& a, const Polygon& b, double depth) {
   for (const auto& pa : eroded(a, depth))
     for (const auto& pb : eroded(b, depth))
-      if (exact::polygonsIntersect(pa, pb))
-        return true;
+      if (exact::polygonsIntersect(pa, pb)) return true;
   return false;
 }
 
@@ -185,8 +176,7 @@ void record(Tally& tally, const char* prefix) {
       "false positives %d, false negatives %d\n",
       prefix, tally.samples, tally.apart, tally.overlapping, tally.nearContact, tally.withinTenth,
       tally.falsePositives, tally.falseNegatives);
-  for (const auto& e : tally.examples)
-    std::printf("  %s\n", e.c_str());
+  for (const auto& e : tally.examples) std::printf("  %s\n", e.c_str());
 }
 
 std::string describePair(const Body& a, const Pose2& pa, const Body& b, const Pose2& pb,
@@ -264,8 +254,7 @@ TEST(CollisionPropertyTest, PolygonPairsAgreeWithExactGeometryOutsideTheBand) {
     const bool forward = shapesCollide(shapeA, poseA, shapeB, poseB);
     const bool backward = shapesCollide(shapeB, poseB, shapeA, poseA);
     ++tally.samples;
-    if (distance <= 0.1)
-      ++tally.withinTenth;
+    if (distance <= 0.1) ++tally.withinTenth;
     if (distance > band) {
       ++tally.apart;
       if (forward || backward) {
@@ -316,8 +305,7 @@ TEST(CollisionPropertyTest, CapsulePairsAgreeWithExactGeometryOutsideTheBand) {
     }
     const Vec2 center = 0.5 * (a.a + a.b);
     Vec2 direction = rotate(Vec2::UnitX(), uniform(rng, -kPi, kPi));
-    if (mode == 9)
-      direction = (a.b - a.a).norm() > 0 ? (a.b - a.a).normalized() : direction;
+    if (mode == 9) direction = (a.b - a.a).norm() > 0 ? (a.b - a.a).normalized() : direction;
     auto placed = [&](double t) {
       const Vec2 p = center + t * direction;
       return Capsule{b.a + p, b.b + p, b.radius};
@@ -355,8 +343,7 @@ TEST(CollisionPropertyTest, CapsulePairsAgreeWithExactGeometryOutsideTheBand) {
     const bool forward = capsulesCollide(a, c);
     const bool backward = capsulesCollide(c, a);
     ++tally.samples;
-    if (distance <= 0.1)
-      ++tally.withinTenth;
+    if (distance <= 0.1) ++tally.withinTenth;
     char text[200];
     std::snprintf(
         text, sizeof text,
@@ -406,8 +393,7 @@ TEST(CollisionPropertyTest, PolygonFullyInsideAnotherCollides) {
     const double bigSize = uniform(rng, 2.0, 5.0);
     const Body big =
         uniformInt(rng, 0, 1) == 0 ? randomConvex(rng, bigSize) : randomStar(rng, bigSize);
-    if (exact::polygonDefect(big.polygon))
-      continue;
+    if (exact::polygonDefect(big.polygon)) continue;
     // A point inside the big body (its known inside point, or a random one), and the largest disk
     // about it that the big body contains.
     Vec2 at = big.inside;
@@ -420,10 +406,8 @@ TEST(CollisionPropertyTest, PolygonFullyInsideAnotherCollides) {
     const double room = boundaryDistance(big.polygon, at);
     Body small = randomBody(rng);
     const double reach = boundingRadius(small.polygon, small.inside);
-    for (auto& v : small.polygon.vertices)
-      v = at + (v - small.inside) * (0.9 * room / reach);
-    for (const auto& v : small.polygon.vertices)
-      ASSERT_TRUE(exact::pointInPolygon(v, big.polygon));
+    for (auto& v : small.polygon.vertices) v = at + (v - small.inside) * (0.9 * room / reach);
+    for (const auto& v : small.polygon.vertices) ASSERT_TRUE(exact::pointInPolygon(v, big.polygon));
     ASSERT_GT(boundaryDistance(big.polygon, small.polygon.vertices[0]), 0.0);
     ++contained;
 

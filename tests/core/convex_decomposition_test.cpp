@@ -29,8 +29,7 @@ using BgMultiPolygon = bg::model::multi_polygon<BgPolygon>;
 
 BgPolygon toBoost(const Polygon& polygon) {
   BgPolygon out;
-  for (const auto& p : polygon.vertices)
-    bg::append(out.outer(), BgPoint(p.x(), p.y()));
+  for (const auto& p : polygon.vertices) bg::append(out.outer(), BgPoint(p.x(), p.y()));
   bg::correct(out);
   return out;
 }
@@ -51,8 +50,7 @@ int reflexVertexCount(const Polygon& polygon) {
   const auto& v = ccw.vertices;
   int count = 0;
   for (std::size_t i = 0, n = v.size(); i < n; ++i)
-    if (cross(v[i] - v[(i + n - 1) % n], v[(i + 1) % n] - v[i]) < 0.0)
-      ++count;
+    if (cross(v[i] - v[(i + n - 1) % n], v[(i + 1) % n] - v[i]) < 0.0) ++count;
   return count;
 }
 
@@ -97,8 +95,7 @@ TEST(ConvexDecompositionTest, ConvexInputIsOnePiece) {
       polygon.vertices.emplace_back(2.0 * r * std::cos(t) + 7.0,
                                     r * std::sin(t) - 3.0);  // an ellipse
     }
-    if (k % 2)
-      polygon = reversed(polygon);
+    if (k % 2) polygon = reversed(polygon);
     const auto pieces = convexDecomposition(polygon);
     ASSERT_EQ(pieces.size(), 1u) << k;
     expectTiling(polygon, pieces, "convex " + std::to_string(k));
@@ -197,10 +194,8 @@ TEST(ConvexDecompositionTest, RandomStarPolygonsDecomposeCorrectly) {
   while (tested < 1000) {
     const int n = 4 + static_cast<int>(rng() % 21);
     Polygon star = randomStar(rng, n, size(rng));
-    if (exact::polygonDefect(star))
-      continue;
-    if (tested % 2)
-      star = reversed(star);
+    if (exact::polygonDefect(star)) continue;
+    if (tested % 2) star = reversed(star);
     ++tested;
     const auto pieces = convexDecomposition(star);
     expectTiling(star, pieces, "star " + std::to_string(tested));
@@ -213,8 +208,7 @@ TEST(ConvexDecompositionTest, RandomStarPolygonsDecomposeCorrectly) {
       EXPECT_EQ(pieces.size(), 1u) << tested;
     }
     maxPieces = std::max(maxPieces, pieces.size());
-    if (::testing::Test::HasFailure())
-      break;
+    if (::testing::Test::HasFailure()) break;
   }
   EXPECT_GE(nonConvex, 900);
   EXPECT_GE(maxPieces, 5u);
@@ -224,8 +218,7 @@ TEST(TriangulateTest, GivesNMinusTwoCounterClockwiseTriangles) {
   for (const Polygon& ell : {kEll, reversed(kEll)}) {
     const auto triangles = triangulate(ell);
     EXPECT_EQ(triangles.size(), ell.size() - 2);
-    for (const auto& t : triangles)
-      EXPECT_EQ(t.size(), 3u);
+    for (const auto& t : triangles) EXPECT_EQ(t.size(), 3u);
     expectTiling(ell, triangles, "L triangles");
   }
   std::mt19937 rng(7);
@@ -233,18 +226,14 @@ TEST(TriangulateTest, GivesNMinusTwoCounterClockwiseTriangles) {
   while (tested < 300) {
     const int n = 3 + static_cast<int>(rng() % 28);
     Polygon star = randomStar(rng, n, 1.0 + tested % 4);
-    if (exact::polygonDefect(star))
-      continue;
-    if (tested % 2)
-      star = reversed(star);
+    if (exact::polygonDefect(star)) continue;
+    if (tested % 2) star = reversed(star);
     ++tested;
     const auto triangles = triangulate(star);
     ASSERT_EQ(triangles.size(), star.size() - 2) << tested;
-    for (const auto& t : triangles)
-      ASSERT_EQ(t.size(), 3u);
+    for (const auto& t : triangles) ASSERT_EQ(t.size(), 3u);
     expectTiling(star, triangles, "star triangles " + std::to_string(tested));
-    if (::testing::Test::HasFailure())
-      break;
+    if (::testing::Test::HasFailure()) break;
   }
 }
 

@@ -68,8 +68,7 @@ TEST(GraspingTest, OneArmCandidatesAreEveryArmPointAndBranch) {
   for (const Scene& scene : {koga(), threeArmScene()}) {
     for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
       const MovableObject& object = scene.objects[o];
-      if (object.armsRequired != 1)
-        continue;
+      if (object.armsRequired != 1) continue;
       const auto grasps = candidateGrasps(scene, o);
       ASSERT_EQ(grasps.size(), scene.arms.size() * object.grasps.size() * 2) << object.name;
       std::set<HoldKey> seen;
@@ -190,8 +189,7 @@ TEST(GraspingTest, HeldObjectPoseFollowsTheWrist) {
     // And the hold of that pose on q's branch gives q back.
     const auto again = holdConfiguration(scene, 0, pose, {0, g, branchOf(q)});
     ASSERT_TRUE(again.has_value());
-    for (int j = 0; j < 3; ++j)
-      EXPECT_NEAR(angleDifference(q[j], (*again)[j]), 0.0, 1e-7) << j;
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(angleDifference(q[j], (*again)[j]), 0.0, 1e-7) << j;
   }
 }
 
@@ -199,8 +197,7 @@ TEST(GraspingTest, HeldObjectPoseFollowsTheWrist) {
 bool linksMeet(const Arm& a, const ArmConfig& qa, const Arm& b, const ArmConfig& qb) {
   for (const auto& la : linkCapsules(a, qa))
     for (const auto& lb : linkCapsules(b, qb))
-      if (exact::capsuleDistance(la, lb) <= 0.0)
-        return true;
+      if (exact::capsuleDistance(la, lb) <= 0.0) return true;
   return false;
 }
 
@@ -277,8 +274,7 @@ TEST(GraspingTest, GraspConfigurationMatchesAnExactReference) {
           ++accepted;
           ASSERT_EQ(result->size(), grasp.holds.size());
           for (std::size_t i = 0; i < expected.size(); ++i)
-            for (int j = 0; j < 3; ++j)
-              EXPECT_DOUBLE_EQ((*result)[i][j], expected[i][j]);
+            for (int j = 0; j < 3; ++j) EXPECT_DOUBLE_EQ((*result)[i][j], expected[i][j]);
         }
       }
     }
@@ -335,8 +331,7 @@ TEST(GraspingTest, Koga1992FeedersAndGoalsAreGraspableByTheArmsTheSceneNames) {
   auto realisable = [&](int object, const Pose2& pose) {
     std::vector<Grasp> out;
     for (const Grasp& g : candidateGrasps(scene, object))
-      if (graspConfiguration(geometry, object, pose, g, rest))
-        out.push_back(g);
+      if (graspConfiguration(geometry, object, pose, g, rest)) out.push_back(g);
     return out;
   };
   for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {

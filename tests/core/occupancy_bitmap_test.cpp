@@ -39,8 +39,7 @@ Polygon randomPolygon(std::mt19937& rng, bool convex, const Vec2& at, double siz
     polygon.vertices.push_back(
         at + size * rotate(Vec2(r * std::cos(t), squash * r * std::sin(t)), start));
   }
-  if (rng() % 2)
-    std::reverse(polygon.vertices.begin(), polygon.vertices.end());
+  if (rng() % 2) std::reverse(polygon.vertices.begin(), polygon.vertices.end());
   return polygon;
 }
 
@@ -57,8 +56,7 @@ void expectConservative(const OccupancyBitmap& map, const std::vector<Polygon>& 
       bool holdsPoint = false;
       for (const auto& polygon : polygons) {
         distance = std::min(distance, exact::polygonDistance(cell, polygon));
-        if (distance > 0.0)
-          continue;
+        if (distance > 0.0) continue;
         for (double a : fractions)
           for (double b : fractions)
             holdsPoint =
@@ -153,8 +151,7 @@ TEST(OccupancyBitmapTest, ThinAndTinyPolygonsAreNotLost) {
   // A sliver far thinner than a cell, diagonal across the map.
   const Polygon sliver{{{0.5, 0.5}, {9.5, 9.49}, {9.5, 9.5}}};
   map.rasterize(sliver);
-  for (int k = 0; k < 10; ++k)
-    EXPECT_TRUE(map.blocked(k, k)) << k;
+  for (int k = 0; k < 10; ++k) EXPECT_TRUE(map.blocked(k, k)) << k;
   expectConservative(map, {sliver}, "sliver");
   // A speck inside one cell.
   OccupancyBitmap speck({{0, 0}, {10, 10}}, 10, 10);
@@ -197,8 +194,7 @@ TEST(OccupancyBitmapTest, RandomPolygonsAreRasterisedConservatively) {
       polygons.push_back(polygon);
     }
     expectConservative(map, polygons, (convex ? "convex " : "non-convex ") + std::to_string(k));
-    if (::testing::Test::HasFatalFailure())
-      return;
+    if (::testing::Test::HasFatalFailure()) return;
     // Random points: one inside a polygon lies in a blocked cell.
     for (int s = 0; s < 2000; ++s) {
       const Vec2 p(uniform(rng, area.min.x(), area.max.x()),

@@ -163,8 +163,7 @@ TEST(PolygonTest, ContainsPointAgreesWithBoostOnRandomPoints) {
     for (int i = 0; i < 12; ++i)
       star.vertices.push_back(radius(rng) *
                               Vec2(std::cos(kTwoPi * i / 12), std::sin(kTwoPi * i / 12)));
-    if (shape % 2)
-      star = reversed(star);
+    if (shape % 2) star = reversed(star);
     int inside = 0;
     for (int k = 0; k < 2000; ++k) {
       const Vec2 p(coordinate(rng), coordinate(rng));

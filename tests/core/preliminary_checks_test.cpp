@@ -43,8 +43,7 @@ bool hasResult(const CheckReport& report, const std::string& subject, const std:
 
 std::vector<std::string> failedSubjects(const CheckReport& report) {
   std::vector<std::string> out;
-  for (const auto& f : report.failures())
-    out.push_back(f.subject + ": " + f.check);
+  for (const auto& f : report.failures()) out.push_back(f.subject + ": " + f.check);
   return out;
 }
 

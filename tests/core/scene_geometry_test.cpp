@@ -18,7 +18,8 @@ Scene clearanceScene() {
       "  - {name: A, base: [1, 9], links: [2, 2], link_width: 0.2, rest: [0, 0, 0]}\n"
       "  - {name: B, base: [1, 1], links: [2, 2], link_width: 0.2, rest: [0, 0, 0]}\n"
       "objects:\n"
-      "  - {name: box, polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]], arms_required: 1,\n"
+      "  - {name: box, polygon: [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]], "
+      "arms_required: 1,\n"
       "     grasps: [[0, 0]], initial: [2, 5, 0]}\n",
       "clearance.yaml");
 }

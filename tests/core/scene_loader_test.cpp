@@ -70,8 +70,7 @@ std::string edit(const std::string& text, const std::string& from, const std::st
 
 std::string edit(std::string text,
                  std::initializer_list<std::pair<std::string, std::string>> edits) {
-  for (const auto& [from, to] : edits)
-    text = edit(text, from, to);
+  for (const auto& [from, to] : edits) text = edit(text, from, to);
   return text;
 }
 
@@ -120,8 +119,7 @@ void expectErrorAt(const std::string& yaml, const std::string& needle,
   EXPECT_EQ(e.column(), p.column) << "error: " << e.what() << "\nexpected at '" << needle << "'";
   EXPECT_THAT(std::string(e.what()), StartsWith(std::string(kFile) + ":" + std::to_string(p.line) +
                                                 ":" + std::to_string(p.column) + ": error: "));
-  for (const auto& keyword : keywords)
-    EXPECT_THAT(e.problem(), HasSubstr(keyword));
+  for (const auto& keyword : keywords) EXPECT_THAT(e.problem(), HasSubstr(keyword));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -188,8 +186,7 @@ TEST(SceneLoader, Koga1992LoadsWithTheExpectedContents) {
   EXPECT_DOUBLE_EQ(obj2.goal->theta, 3.14159265);
   EXPECT_EQ(scene.objects[0].armsRequired, 1);
   EXPECT_EQ(scene.objects[2].polygon.size(), 8u);
-  for (const auto& object : scene.objects)
-    EXPECT_TRUE(object.goal.has_value()) << object.name;
+  for (const auto& object : scene.objects) EXPECT_TRUE(object.goal.has_value()) << object.name;
   EXPECT_TRUE(scene.planning.node.IsMap());
   EXPECT_EQ(scene.planning.sourceFile, path);
 }

@@ -10,8 +10,9 @@ namespace mamp::planners {
 namespace {
 
 TEST(PlannerRegistry, HoldsThePaperPlannerAndTheRequiredOmplPlanners) {
-  for (const char* name : {"pf", "RRT", "RRTConnect", "RRTstar", "PRM", "PRMstar", "LazyPRM", "KPIECE1", "BKPIECE1",
-                           "LBKPIECE1", "EST", "BiEST", "SBL", "BITstar", "FMT"})
+  for (const char* name :
+       {"pf", "RRT", "RRTConnect", "RRTstar", "PRM", "PRMstar", "LazyPRM", "KPIECE1", "BKPIECE1",
+        "LBKPIECE1", "EST", "BiEST", "SBL", "BITstar", "FMT"})
     EXPECT_NE(findPlanner(name), nullptr) << name;
   EXPECT_EQ(findPlanner("PotentialField"), findPlanner("pf"));
   EXPECT_EQ(findPlanner("rrtconnect"), findPlanner("RRTConnect"));
@@ -24,7 +25,8 @@ TEST(PlannerRegistry, EveryPlannerSolvesAnEasyQueryOnTheSameSpaceInformation) {
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_1");
   for (const auto& entry : plannerEntries()) {
     const PlannerSpec spec(entry.name);
-    const QueryOutcome outcome = solvePathQuery(q.si, q.start->get(), q.goal->get(), spec, {10.0, false});
+    const QueryOutcome outcome =
+        solvePathQuery(q.si, q.start->get(), q.goal->get(), spec, {10.0, false});
     ASSERT_TRUE(outcome.solved) << entry.name << ": " << describeOutcome(outcome);
     auto& path = *outcome.rawPath;
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
@@ -79,8 +81,8 @@ TEST(PlannerRegistry, ParametersReachThePlanner) {
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_1");
   const auto planner = createPlanner(PlannerSpec("RRTConnect", {}, {{"range", "0.75", {}}}), q.si);
   EXPECT_EQ(planner->params().getParam("range")->getValue(), "0.75");
-  const auto pf =
-      createPlanner(PlannerSpec("pf", {}, {{"position_cells", "64", {}}, {"direct_connection", "0", {}}}), q.si);
+  const auto pf = createPlanner(
+      PlannerSpec("pf", {}, {{"position_cells", "64", {}}, {"direct_connection", "0", {}}}), q.si);
   EXPECT_EQ(pf->params().getParam("position_cells")->getValue(), "64");
   EXPECT_EQ(pf->params().getParam("direct_connection")->getValue(), "0");
 }

@@ -7,12 +7,15 @@
 namespace mamp::planners {
 namespace {
 
-PlanningConfig readOnto(const std::string& yaml, PlanningConfig base, const std::vector<std::string>& later) {
+PlanningConfig readOnto(const std::string& yaml, PlanningConfig base,
+                        const std::vector<std::string>& later) {
   const YamlReader reader("config.yaml");
   readPlanningConfig(reader, reader.parse(yaml), base, later);
   return base;
 }
-PlanningConfig read(const std::string& yaml) { return readOnto(yaml, PlanningConfig(), {}); }
+PlanningConfig read(const std::string& yaml) {
+  return readOnto(yaml, PlanningConfig(), {});
+}
 
 TEST(PlanningConfig, ReadsEveryKey) {
   const auto config = read(
@@ -35,7 +38,8 @@ TEST(PlanningConfig, ReadsEveryKey) {
 }
 
 TEST(PlanningConfig, ALaterMappingWinsKeyByKey) {
-  PlanningConfig scene = read("object_planner: {type: RRTConnect, range: 0.5}\ntime_limit: 5\nseed: 3\n");
+  PlanningConfig scene =
+      read("object_planner: {type: RRTConnect, range: 0.5}\ntime_limit: 5\nseed: 3\n");
   const PlanningConfig merged = readOnto("time_limit: 1\nobject_planner: pf\n", scene, {});
   EXPECT_DOUBLE_EQ(merged.timeLimit, 1.0);
   EXPECT_EQ(merged.seed, 3u);  // only set by the first
@@ -57,7 +61,8 @@ TEST(PlanningConfig, UnknownKeysAreErrorsWithASuggestion) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.line(), 2);
     EXPECT_EQ(e.column(), 1);
-    EXPECT_NE(std::string(e.what()).find("did you mean 'object_planner'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'object_planner'"), std::string::npos)
+        << e.what();
   }
   EXPECT_NO_THROW(readOnto("max_joint_speed: 2\n", PlanningConfig(), {"max_joint_speed"}));
 }

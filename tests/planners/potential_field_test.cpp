@@ -25,7 +25,8 @@ struct PfRun {
   std::shared_ptr<og::PathGeometric> path;
 };
 
-PfRun runPf(const test::ObjectQuery& q, double seconds = 30.0, std::function<void(PotentialField&)> tune = {}) {
+PfRun runPf(const test::ObjectQuery& q, double seconds = 30.0,
+            std::function<void(PotentialField&)> tune = {}) {
   PfRun run;
   run.planner = std::make_shared<PotentialField>(q.si);
   if (tune) tune(*run.planner);
@@ -35,7 +36,8 @@ PfRun runPf(const test::ObjectQuery& q, double seconds = 30.0, std::function<voi
   run.planner->setup();
   run.status = run.planner->solve(ob::timedPlannerTerminationCondition(seconds));
   if (run.status == ob::PlannerStatus::EXACT_SOLUTION)
-    run.path = std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    run.path =
+        std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
   return run;
 }
 
@@ -44,7 +46,8 @@ void expectValidPath(const test::ObjectQuery& q, og::PathGeometric& path) {
   ASSERT_GE(path.getStateCount(), 2u);
   EXPECT_EQ(q.si->distance(path.getState(0), q.start->get()), 0.0);
   EXPECT_EQ(q.si->distance(path.getStates().back(), q.goal->get()), 0.0);
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) EXPECT_TRUE(q.si->isValid(path.getState(i))) << i;
+  for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    EXPECT_TRUE(q.si->isValid(path.getState(i))) << i;
   for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
     EXPECT_TRUE(q.si->checkMotion(path.getState(i), path.getState(i + 1))) << i;
 }
@@ -95,8 +98,10 @@ std::size_t reachableCells(const test::ObjectQuery& q, const StateGrid& grid) {
     const std::size_t cell = queue.front();
     queue.pop_front();
     ++count;
-    if (cell == startCell) q.si->copyState(from, q.start->get());
-    else grid.cellCenter(cell, from);
+    if (cell == startCell)
+      q.si->copyState(from, q.start->get());
+    else
+      grid.cellCenter(cell, from);
     for (unsigned d = 0; d < grid.directionCount(); ++d) {
       const std::size_t n = grid.neighbour(cell, d);
       if (n == StateGrid::kNoCell || seen[n]) continue;
@@ -175,7 +180,8 @@ TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
   planner->setProblemDefinition(pdef);
   planner->setDirectConnection(false);
   planner->setup();
-  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)),
+            ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(planner->potential()->name(), "grid_nf1");
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   for (std::size_t i = 0; i + 1 < path->getStateCount(); ++i)
@@ -201,11 +207,18 @@ TEST(WorkspaceNf1Potential, ControlPointsLieInsideTheBodyAndFarApart) {
   auto points = WorkspaceNf1Potential::chooseControlPoints(rod);
   ASSERT_EQ(points.size(), 2u);
   for (const auto& p : points) EXPECT_TRUE(containsPoint(rod, p));
-  EXPECT_GT((points[0] - points[1]).norm(), 3.5);       // along the long axis
+  EXPECT_GT((points[0] - points[1]).norm(), 3.5);  // along the long axis
   EXPECT_NEAR(points[0].y(), 0.0, 1e-9);
-  const Polygon notched{{{-0.8, -0.75}, {0.8, -0.75}, {0.8, 0.75}, {0.2, 0.75}, {0.2, 0.35}, {-0.2, 0.35},
-                         {-0.2, 0.75}, {-0.8, 0.75}}};
-  for (const auto& p : WorkspaceNf1Potential::chooseControlPoints(notched)) EXPECT_TRUE(containsPoint(notched, p));
+  const Polygon notched{{{-0.8, -0.75},
+                         {0.8, -0.75},
+                         {0.8, 0.75},
+                         {0.2, 0.75},
+                         {0.2, 0.35},
+                         {-0.2, 0.35},
+                         {-0.2, 0.75},
+                         {-0.8, 0.75}}};
+  for (const auto& p : WorkspaceNf1Potential::chooseControlPoints(notched))
+    EXPECT_TRUE(containsPoint(notched, p));
   // Clockwise input gives the same axis.
   Polygon clockwise = rod;
   std::reverse(clockwise.vertices.begin(), clockwise.vertices.end());

@@ -41,7 +41,7 @@ TEST(StateGrid, NeighboursStepOneAxisAndWrapOnlyAngles) {
   const std::size_t corner = grid.cellOf(state.get());
   EXPECT_EQ(grid.neighbour(corner, 0), StateGrid::kNoCell);  // x below 0
   EXPECT_EQ(grid.neighbour(corner, 2), StateGrid::kNoCell);  // y below 0
-  const std::size_t wrapped = grid.neighbour(corner, 4);      // theta down wraps to the last cell
+  const std::size_t wrapped = grid.neighbour(corner, 4);     // theta down wraps to the last cell
   ASSERT_NE(wrapped, StateGrid::kNoCell);
   grid.cellCenter(wrapped, state.get());
   EXPECT_GT(poseOf(state.get()).theta, 2.5);

@@ -37,8 +37,7 @@ ObjectSet bit(int object) {
 
 ObjectSet setOf(const std::vector<int>& objects) {
   ObjectSet set = 0;
-  for (int o : objects)
-    set |= bit(o);
+  for (int o : objects) set |= bit(o);
   return set;
 }
 
@@ -48,8 +47,7 @@ ObjectSet allOf(int n) {
 
 std::uint64_t factorial(int n) {
   std::uint64_t f = 1;
-  for (int i = 2; i <= n; ++i)
-    f *= static_cast<std::uint64_t>(i);
+  for (int i = 2; i <= n; ++i) f *= static_cast<std::uint64_t>(i);
   return f;
 }
 
@@ -68,8 +66,7 @@ std::ostream& operator<<(std::ostream& os, const Step& s) {
 
 std::string str(const Sequence& s) {
   std::ostringstream os;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    os << (i ? "-" : "") << s[i];
+  for (std::size_t i = 0; i < s.size(); ++i) os << (i ? "-" : "") << s[i];
   return os.str();
 }
 
@@ -136,8 +133,7 @@ class Harness {
     EXPECT_TRUE(known != objectVerdicts_.end() && known->second)
         << "arm step " << Step{o, s} << " without a feasible object query";
     const bool ok = armOk_(o, s);
-    if (!ok)
-      armFailed_.insert({o, s});
+    if (!ok) armFailed_.insert({o, s});
     return {ok, ok ? "" : reasonFor("arm", o, s)};
   }
   void handed(const Sequence& s) {
@@ -166,8 +162,7 @@ const Oracle kNever = [](int, ObjectSet) { return false; };
 
 bool allSteps(const Sequence& s, const Oracle& ok) {
   for (const Step& step : stepsOf(s))
-    if (!ok(step.object, step.atGoal))
-      return false;
+    if (!ok(step.object, step.atGoal)) return false;
   return true;
 }
 
@@ -185,8 +180,7 @@ std::vector<Sequence> searchOrder(int n) {
 
 std::optional<Sequence> bruteForceFirst(int n, const Oracle& objectOk, const Oracle& armOk) {
   for (const Sequence& s : searchOrder(n))
-    if (allSteps(s, objectOk) && allSteps(s, armOk))
-      return s;
+    if (allSteps(s, objectOk) && allSteps(s, armOk)) return s;
   return std::nullopt;
 }
 
@@ -196,18 +190,15 @@ std::optional<std::pair<std::size_t, Stage>> bruteForceClassify(const Sequence& 
                                                                 const Oracle& armOk) {
   const std::vector<Step> steps = stepsOf(s);
   for (std::size_t k = steps.size(); k-- > 0;)
-    if (!objectOk(steps[k].object, steps[k].atGoal))
-      return std::make_pair(k, Stage::Sequencing);
+    if (!objectOk(steps[k].object, steps[k].atGoal)) return std::make_pair(k, Stage::Sequencing);
   for (std::size_t k = 0; k < steps.size(); ++k)
-    if (!armOk(steps[k].object, steps[k].atGoal))
-      return std::make_pair(k, Stage::ArmPlanning);
+    if (!armOk(steps[k].object, steps[k].atGoal)) return std::make_pair(k, Stage::ArmPlanning);
   return std::nullopt;
 }
 
 bool inGroup(const Rejection& r, const Sequence& s) {
   const std::size_t n = s.size();
-  if (r.suffix.size() + 1 > n)
-    return false;
+  if (r.suffix.size() + 1 > n) return false;
   const std::size_t k = n - r.suffix.size() - 1;  // where `object` sits
   if (!std::equal(r.suffix.begin(), r.suffix.end(), s.begin() + static_cast<std::ptrdiff_t>(k) + 1))
     return false;
@@ -225,8 +216,7 @@ bool hasDuplicates(std::vector<T> v) {
 Oracle randomOracle(int n, std::uint32_t seed, unsigned percentFeasible) {
   std::mt19937 gen(seed);
   std::vector<bool> table(static_cast<std::size_t>(n) << n);
-  for (std::size_t i = 0; i < table.size(); ++i)
-    table[i] = gen() % 100 < percentFeasible;
+  for (std::size_t i = 0; i < table.size(); ++i) table[i] = gen() % 100 < percentFeasible;
   return [table, n](int o, ObjectSet s) {
     return table[(static_cast<std::size_t>(o) << n) | static_cast<std::size_t>(s)];
   };
@@ -238,10 +228,8 @@ Oracle precedenceOracle(std::vector<std::vector<bool>> before) {
   return [before](int o, ObjectSet s) {
     for (std::size_t other = 0; other < before.size(); ++other) {
       const bool inS = (s & bit(static_cast<int>(other))) != 0;
-      if (before[other][static_cast<std::size_t>(o)] && !inS)
-        return false;
-      if (before[static_cast<std::size_t>(o)][other] && inS)
-        return false;
+      if (before[other][static_cast<std::size_t>(o)] && !inS) return false;
+      if (before[static_cast<std::size_t>(o)][other] && inS) return false;
     }
     return true;
   };
@@ -274,8 +262,7 @@ void checkRunInvariants(int n, Harness& h, const std::optional<Sequence>& found,
     const auto at = std::find(order.begin() + static_cast<std::ptrdiff_t>(position), order.end(),
                               h.handedOn[i]);
     EXPECT_TRUE(at != order.end()) << str(h.handedOn[i]) << " handed on out of search order";
-    if (at != order.end())
-      position = static_cast<std::size_t>(at - order.begin()) + 1;
+    if (at != order.end()) position = static_cast<std::size_t>(at - order.begin()) + 1;
     const bool last = i + 1 == h.handedOn.size();
     if (!last || !found) {
       EXPECT_FALSE(allSteps(h.handedOn[i], armOk)) << str(h.handedOn[i]);
@@ -322,12 +309,10 @@ void checkRunInvariants(int n, Harness& h, const std::optional<Sequence>& found,
 void checkGroupsPartition(int n, const std::vector<Rejection>& rejections,
                           const std::optional<Sequence>& found, const Oracle& objectOk) {
   for (const Sequence& s : searchOrder(n)) {
-    if (found && s == *found)
-      break;  // the search stopped here
+    if (found && s == *found) break;  // the search stopped here
     std::vector<const Rejection*> groups;
     for (const Rejection& r : rejections)
-      if (inGroup(r, s))
-        groups.push_back(&r);
+      if (inGroup(r, s)) groups.push_back(&r);
     ASSERT_EQ(groups.size(), 1u) << str(s) << " is in " << groups.size() << " rejection groups";
     const auto first = bruteForceClassify(s, objectOk, kAlways);
     ASSERT_TRUE(first.has_value()) << str(s);
@@ -371,8 +356,7 @@ TEST(ManipulationSequencerHiddenOrder, PartialOrderGivesTheFirstLinearExtensionI
       std::vector<std::vector<bool>> before(hidden.size(), std::vector<bool>(hidden.size(), false));
       for (std::size_t i = 0; i < hidden.size(); ++i)
         for (std::size_t j = i + 1; j < hidden.size(); ++j)
-          if (gen() % 2)
-            before[std::size_t(hidden[i])][std::size_t(hidden[j])] = true;
+          if (gen() % 2) before[std::size_t(hidden[i])][std::size_t(hidden[j])] = true;
       const Oracle ok = precedenceOracle(before);
       Harness h(n, ok, kAlways);
       const auto found = h.seq().run();
@@ -407,8 +391,7 @@ TEST(ManipulationSequencerCalls, EachCallGetsTheObjectsPlacedBeforeIt) {
   // A call on the found sequence's path names the object at position |S| and exactly the
   // objects before it.
   for (const Step& call : h.objectCalls) {
-    if (std::find(steps.begin(), steps.end(), call) == steps.end())
-      continue;
+    if (std::find(steps.begin(), steps.end(), call) == steps.end()) continue;
     const std::size_t k = static_cast<std::size_t>(__builtin_popcountll(call.atGoal));
     EXPECT_EQ(call.object, truth[k]);
     EXPECT_EQ(call.atGoal, setOf(Sequence(truth.begin(), truth.begin() + long(k))));
@@ -459,8 +442,7 @@ TEST(ManipulationSequencerMemo, AllInfeasiblePlansOnlyTheLastObjectOfEach) {
     Harness h(n, kNever, kAlways);
     EXPECT_FALSE(h.seq().run().has_value());
     std::vector<Step> expected;
-    for (int o = 0; o < n; ++o)
-      expected.push_back({o, allOf(n) & ~bit(o)});
+    for (int o = 0; o < n; ++o) expected.push_back({o, allOf(n) & ~bit(o)});
     EXPECT_THAT(h.objectCalls, ElementsAreArray(expected));
     EXPECT_TRUE(h.armCalls.empty());
     EXPECT_EQ(h.stats().objectQueries, static_cast<std::uint64_t>(n));
@@ -491,8 +473,7 @@ TEST(ManipulationSequencerMemo, AllFeasibleFindsTheFirstInSearchOrderWithNQuerie
     ASSERT_TRUE(found.has_value());
     EXPECT_EQ(*found, expected);
     std::vector<Step> objectQueries;  // (0, all but 0), (1, all but 0 and 1), ..., (n-1, {})
-    for (int o = 0; o < n; ++o)
-      objectQueries.push_back({o, allOf(n) & ~allOf(o + 1)});
+    for (int o = 0; o < n; ++o) objectQueries.push_back({o, allOf(n) & ~allOf(o + 1)});
     EXPECT_THAT(h.objectCalls, ElementsAreArray(objectQueries));
     EXPECT_THAT(h.armCalls, ElementsAreArray(stepsOf(expected)));
     EXPECT_EQ(h.stats().objectQueries, static_cast<std::uint64_t>(n));
@@ -542,13 +523,11 @@ TEST(ManipulationSequencerPruning, AFailedQueryKeepsItsSequencesFromTheArmStage)
   for (const Sequence& s : h.handedOn) {
     EXPECT_NE(s, (Sequence{0, 1, 2, 3}));
     EXPECT_NE(s, (Sequence{1, 0, 2, 3}));
-    for (const Step& step : stepsOf(s))
-      EXPECT_FALSE(step.object == 2 && step.atGoal == s01);
+    for (const Step& step : stepsOf(s)) EXPECT_FALSE(step.object == 2 && step.atGoal == s01);
   }
   EXPECT_EQ(h.handedOn.size(), 12u);  // every ordered pair (a, b) has an object-feasible order
   std::set<std::pair<int, int>> firstPairs;
-  for (const Sequence& s : h.handedOn)
-    firstPairs.insert({s[0], s[1]});
+  for (const Sequence& s : h.handedOn) firstPairs.insert({s[0], s[1]});
   EXPECT_EQ(firstPairs.size(), 12u);
   EXPECT_EQ(h.stats().armStageAttempts, 16u);  // (a, {}) four times, (b, {a}) twelve
   EXPECT_EQ(std::count(h.objectCalls.begin(), h.objectCalls.end(), Step{2, s01}), 1);
@@ -579,12 +558,10 @@ TEST(ManipulationSequencerPruning, NothingFeasibleConsidersNFactorialInTheReject
       EXPECT_TRUE(h.handedOn.empty());
       EXPECT_EQ(h.stats().sequencesConsidered, factorial(n));
       std::uint64_t total = 0;
-      for (const Rejection& r : h.seq().rejections())
-        total += r.sequences;
+      for (const Rejection& r : h.seq().rejections()) total += r.sequences;
       EXPECT_EQ(total, factorial(n));
       checkRunInvariants(n, h, std::nullopt, ok, kAlways);
-      if (n <= 6)
-        checkGroupsPartition(n, h.seq().rejections(), std::nullopt, ok);
+      if (n <= 6) checkGroupsPartition(n, h.seq().rejections(), std::nullopt, ok);
     }
   }
 }
@@ -760,8 +737,7 @@ TEST(ManipulationSequencerClassify, AgreesWithBruteForceAndUsesTheMemo) {
         const auto r = h.seq().classify(s);
         const auto expected = bruteForceClassify(s, objectOk, armOk);
         ASSERT_EQ(r.has_value(), expected.has_value()) << str(s);
-        if (!r)
-          continue;
+        if (!r) continue;
         const Step step = stepsOf(s)[expected->first];
         EXPECT_EQ(r->stage, expected->second) << str(s);
         EXPECT_EQ(r->object, step.object) << str(s);
@@ -778,8 +754,7 @@ TEST(ManipulationSequencerClassify, AgreesWithBruteForceAndUsesTheMemo) {
       // Everything is in the memo now: classifying again plans nothing.
       const std::size_t objectCalls = h.objectCalls.size();
       const std::size_t armCalls = h.armCalls.size();
-      for (const Sequence& s : searchOrder(n))
-        h.seq().classify(s);
+      for (const Sequence& s : searchOrder(n)) h.seq().classify(s);
       EXPECT_EQ(h.objectCalls.size(), objectCalls);
       EXPECT_EQ(h.armCalls.size(), armCalls);
     }
@@ -875,8 +850,7 @@ TEST(ManipulationSequencerPaperExample, OneQueryEliminatesOneTwoThreeAndTwoOneTh
   EXPECT_EQ(h.stats().objectQueries, 6u);
   EXPECT_EQ(std::count(h.objectCalls.begin(), h.objectCalls.end(), Step{2, s01}), 1);
   EXPECT_THAT(h.handedOn, ElementsAre(Sequence{2, 1, 0}, Sequence{2, 0, 1}));  // never x-y-2
-  for (const Step& call : h.armCalls)
-    EXPECT_NE(call.object == 2 && call.atGoal == s01, true);
+  for (const Step& call : h.armCalls) EXPECT_NE(call.object == 2 && call.atGoal == s01, true);
   EXPECT_EQ(h.stats().armStageAttempts, 5u);
   EXPECT_EQ(h.stats().memoHits, 2u);  // (2, {}) for the object and for the arm
   EXPECT_EQ(h.stats().sequencesConsidered, 6u);

@@ -17,13 +17,15 @@ struct PlannedRun {
   PipelineResult result;
 };
 
-PlannedRun planScene(const std::string& file, const std::string& parallelizer = "best", bool parallelize = true) {
+PlannedRun planScene(const std::string& file, const std::string& parallelizer = "best",
+                     bool parallelize = true) {
   PipelineConfig config;
   config.parallelize = parallelize;
   config.parallelizer = parallelizer;
   const Scene scene = loadScene(test::sourcePath("scenes/" + file));
   PlannedRun run;
-  run.geometry = std::make_shared<const SceneGeometry>(scene, planners::resolvedClearance(config.planning, scene.workspace));
+  run.geometry = std::make_shared<const SceneGeometry>(
+      scene, planners::resolvedClearance(config.planning, scene.workspace));
   run.result = ManipulationPipeline(run.geometry, config).run();
   return run;
 }
@@ -32,7 +34,9 @@ void expectValid(const PlannedRun& run) {
   ASSERT_EQ(run.result.outcome, PipelineResult::Outcome::Planned);
   const auto report = validatePlan(run.geometry->scene(), *run.result.plan);
   EXPECT_TRUE(report.valid()) << report.summary() << "\n"
-                              << (report.violations.empty() ? "" : formatViolation(report.violations.front()));
+                              << (report.violations.empty()
+                                      ? ""
+                                      : formatViolation(report.violations.front()));
 }
 
 double duration(const ObjectTransfer& transfer) {
@@ -69,8 +73,10 @@ TEST(MotionParallelizer, ArmsThatNeverMeetRunSideBySide) {
   const PlannedRun run = planScene("parallel_arms.yaml");
   ASSERT_NO_FATAL_FAILURE(expectValid(run));
   ASSERT_EQ(run.result.transfers.size(), 2u);
-  const double longer = std::max(duration(run.result.transfers[0]), duration(run.result.transfers[1]));
-  const double shorter = std::min(duration(run.result.transfers[0]), duration(run.result.transfers[1]));
+  const double longer =
+      std::max(duration(run.result.transfers[0]), duration(run.result.transfers[1]));
+  const double shorter =
+      std::min(duration(run.result.transfers[0]), duration(run.result.transfers[1]));
   EXPECT_LE(run.result.makespan, 1.02 * longer);
   EXPECT_GE(run.result.makespan, longer - 1e-9);
   EXPECT_NEAR(run.result.sequentialMakespan, longer + shorter, 1e-6);
@@ -81,7 +87,7 @@ TEST(MotionParallelizer, StopsTheOverlapBeforeTheArmsWouldCollide) {
   ASSERT_NO_FATAL_FAILURE(expectValid(run));
   const auto& overlaps = run.result.parallelization->overlaps;
   ASSERT_EQ(overlaps.size(), 1u);
-  EXPECT_GT(overlaps[0].overlap, 0.5);                             // they do overlap...
+  EXPECT_GT(overlaps[0].overlap, 0.5);                              // they do overlap...
   EXPECT_LT(overlaps[0].overlap, overlaps[0].firstDuration - 0.5);  // ...but not entirely
 
   // Starting the second path together with the first makes the arms collide over the middle.
@@ -91,7 +97,8 @@ TEST(MotionParallelizer, StopsTheOverlapBeforeTheArmsWouldCollide) {
   for (const auto& t : run.result.transfers) together.appendSequentially(t);
   auto& motions = together.motions();
   std::size_t second = 0;
-  while (second < motions.size() && motions[second].motion.arms == motions.front().motion.arms) ++second;
+  while (second < motions.size() && motions[second].motion.arms == motions.front().motion.arms)
+    ++second;
   ASSERT_LT(second, motions.size());
   const double shift = motions[second].start;
   for (std::size_t i = second; i < motions.size(); ++i) motions[i].start -= shift;
@@ -117,7 +124,8 @@ TEST(MotionParallelizer, AnArmMovingTwoObjectsInARowDoesNotGoBackToRest) {
   for (const auto& f : plan.frames) {
     if (f.t <= released || f.t >= grasped) continue;
     double away = 0.0;
-    for (int j = 0; j < 3; ++j) away = std::max(away, std::abs(angleDifference(f.arms[0][j], rest[j])));
+    for (int j = 0; j < 3; ++j)
+      away = std::max(away, std::abs(angleDifference(f.arms[0][j], rest[j])));
     EXPECT_GT(away, 0.05) << "at rest at t=" << f.t;
   }
 }

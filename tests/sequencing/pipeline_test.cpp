@@ -33,7 +33,8 @@ PipelineConfig configFor(const std::string& planner) {
 Planned plan(const std::string& sceneFile, const PipelineConfig& config) {
   Planned p;
   const Scene scene = loadScene(test::sourcePath("scenes/" + sceneFile));
-  p.geometry = std::make_shared<const SceneGeometry>(scene, planners::resolvedClearance(config.planning, scene.workspace));
+  p.geometry = std::make_shared<const SceneGeometry>(
+      scene, planners::resolvedClearance(config.planning, scene.workspace));
   p.pipeline = std::make_unique<ManipulationPipeline>(p.geometry, config);
   p.result = p.pipeline->run();
   return p;
@@ -51,7 +52,9 @@ void expectValidPlan(const Planned& p) {
   ASSERT_TRUE(p.result.plan.has_value());
   const ValidationReport report = validatePlan(p.geometry->scene(), *p.result.plan);
   EXPECT_TRUE(report.valid()) << report.summary() << "\n"
-                              << (report.violations.empty() ? "" : formatViolation(report.violations.front()));
+                              << (report.violations.empty()
+                                      ? ""
+                                      : formatViolation(report.violations.front()));
   EXPECT_GT(p.result.plan->frames.size(), 10u);
 }
 
@@ -98,7 +101,8 @@ TEST_F(Koga1992, RejectsTheOtherFiveSequencesAtSequencing) {
     ++rejected;
     // Each is disqualified by an object-only query: an object cannot reach its goal past the
     // objects already placed in the corridor.
-    EXPECT_EQ(verdict->stage, Stage::Sequencing) << pf_->pipeline->describeStep(verdict->object, verdict->atGoal);
+    EXPECT_EQ(verdict->stage, Stage::Sequencing)
+        << pf_->pipeline->describeStep(verdict->object, verdict->atGoal);
     EXPECT_NE(verdict->reason.find("proved infeasible"), std::string::npos) << verdict->reason;
   } while (std::next_permutation(order.begin(), order.end()));
   EXPECT_EQ(rejected, 5);
@@ -109,7 +113,8 @@ TEST_F(Koga1992, HandsObj3FromArm1ToArm2AndSwapsObj2) {
   const Scene& scene = pf_->geometry->scene();
   const Plan& plan = *pf_->result.plan;
   EXPECT_TRUE(hasEvent(scene, plan, EventType::Handoff, "OBJ_3", {"ARM_1"}, {"ARM_2"}));
-  EXPECT_TRUE(hasEvent(scene, plan, EventType::Swap, "OBJ_2", {"ARM_1", "ARM_2"}, {"ARM_1", "ARM_2"}));
+  EXPECT_TRUE(
+      hasEvent(scene, plan, EventType::Swap, "OBJ_2", {"ARM_1", "ARM_2"}, {"ARM_1", "ARM_2"}));
   // OBJ_1 is carried by ARM_2 alone, start to goal.
   EXPECT_TRUE(hasEvent(scene, plan, EventType::Grasp, "OBJ_1", {}, {"ARM_2"}));
   EXPECT_FALSE(hasEvent(scene, plan, EventType::Handoff, "OBJ_1", {}, {}));
@@ -142,6 +147,10 @@ struct SceneCase {
   std::string planner;
 };
 
+void PrintTo(const SceneCase& c, std::ostream* os) {
+  *os << c.scene << " with " << c.planner;
+}
+
 class BundledScene : public ::testing::TestWithParam<SceneCase> {};
 
 TEST_P(BundledScene, PlansAndValidates) {
@@ -166,16 +175,18 @@ TEST_P(BundledScene, PlansAndValidates) {
 
 std::vector<SceneCase> bundledCases() {
   std::vector<SceneCase> cases;
-  for (const char* scene : {"one_arm.yaml", "handoff.yaml", "two_arm_carry.yaml", "three_arm_relay.yaml",
-                            "forced_order.yaml", "parallel_arms.yaml", "shared_middle.yaml"})
+  for (const char* scene :
+       {"one_arm.yaml", "handoff.yaml", "two_arm_carry.yaml", "three_arm_relay.yaml",
+        "forced_order.yaml", "parallel_arms.yaml", "shared_middle.yaml"})
     for (const char* planner : {"pf", "RRTConnect"}) cases.push_back({scene, planner});
   return cases;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, BundledScene, ::testing::ValuesIn(bundledCases()),
                          [](const ::testing::TestParamInfo<SceneCase>& tested) {
-                           std::string name = tested.param.scene.substr(0, tested.param.scene.find('.')) + "_" +
-                                              tested.param.planner;
+                           std::string name =
+                               tested.param.scene.substr(0, tested.param.scene.find('.')) + "_" +
+                               tested.param.planner;
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });

@@ -36,10 +36,8 @@ class PlanBuilder {
       : scene_(scene), step_(stepFraction * maxStep), dt_(dt) {
     PlanFrame first;
     first.t = 0.0;
-    for (const auto& arm : scene.arms)
-      first.arms.push_back(arm.rest);
-    for (const auto& object : scene.objects)
-      first.objects.push_back(object.initial);
+    for (const auto& arm : scene.arms) first.arms.push_back(arm.rest);
+    for (const auto& object : scene.objects) first.objects.push_back(object.initial);
     first.holding.assign(scene.arms.size(), std::nullopt);
     plan_.scene = scene.name;
     plan_.maxStep = maxStep;
@@ -54,8 +52,7 @@ class PlanBuilder {
                        ElbowBranch branch) const {
     const Vec2 point = transformPoint(pose, scene_.objects[object].grasps[grasp]);
     const auto q = inverseKinematics(scene_.arms[arm], point, pose.theta, branch);
-    if (!q)
-      throw std::logic_error("test plan: grasp point out of reach");
+    if (!q) throw std::logic_error("test plan: grasp point out of reach");
     return *q;
   }
 
@@ -147,8 +144,7 @@ class PlanBuilder {
         frames.push_back(std::move(f));
       }
       if (dense || steps > 0) {
-        for (auto& f : frames)
-          push(std::move(f));
+        for (auto& f : frames) push(std::move(f));
         return;
       }
       n *= 2;
@@ -161,13 +157,10 @@ class PlanBuilder {
     std::map<int, ArmConfig> targets;
     for (std::size_t a = 0; a < scene_.arms.size(); ++a) {
       ArmConfig q = scene_.arms[a].rest;
-      for (int j = 0; j < 3; ++j)
-        q[j] += offset[j];
-      if (q != current().arms[a])
-        targets[static_cast<int>(a)] = q;
+      for (int j = 0; j < 3; ++j) q[j] += offset[j];
+      if (q != current().arms[a]) targets[static_cast<int>(a)] = q;
     }
-    if (!targets.empty())
-      moveArms(targets);
+    if (!targets.empty()) moveArms(targets);
   }
 
   Plan finish(std::vector<int> sequence) {

@@ -131,8 +131,7 @@ TEST_F(PlanIoTest, WritesTheBindingLayout) {
   EXPECT_TRUE(first.at("holding").at("arm").is_null());
   int held = -1;
   for (std::size_t k = 0; k < plan.frames.size() && held < 0; ++k)
-    if (plan.frames[k].holding[0])
-      held = static_cast<int>(k);
+    if (plan.frames[k].holding[0]) held = static_cast<int>(k);
   ASSERT_GE(held, 0);
   EXPECT_EQ(j.at("frames").at(held).at("holding").at("arm"),
             json({{"object", "puck"}, {"grasp", 0}}));
@@ -236,8 +235,7 @@ std::string errorOf(const std::string& text, const Scene& scene, InputError* out
   try {
     parsePlan(text, "bad.json", scene);
   } catch (const InputError& e) {
-    if (out)
-      *out = e;
+    if (out) *out = e;
     return e.what();
   }
   return "";
@@ -248,6 +246,11 @@ struct BadCase {
   std::function<void(json&)> mutate;
   const char* expected;  // the whole message after "bad.json: error: ", or a prefix of it
 };
+
+// Test names and ctest listings show the case's name, not its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class PlanReaderError : public ::testing::TestWithParam<BadCase> {};
 

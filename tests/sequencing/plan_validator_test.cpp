@@ -33,8 +33,7 @@ constexpr double kTwoArmStep = 0.1;
 
 std::string describe(const ValidationReport& report) {
   std::string out = report.summary() + "\n";
-  for (const auto& v : report.violations)
-    out += "  " + sequencing::formatViolation(v) + "\n";
+  for (const auto& v : report.violations) out += "  " + sequencing::formatViolation(v) + "\n";
   return out;
 }
 
@@ -46,8 +45,7 @@ void expectOnlyKinds(const ValidationReport& report, const std::vector<Violation
 
 const Violation* firstOf(const ValidationReport& report, ViolationKind kind) {
   for (const auto& v : report.violations)
-    if (v.kind == kind)
-      return &v;
+    if (v.kind == kind) return &v;
   return nullptr;
 }
 
@@ -58,8 +56,7 @@ class OneArmPlanTest : public ::testing::Test {
     plan_ = oneArmPlan(scene_, kOneArmStep);
     // Frames of the carry: held, away from the grasp and release frames.
     for (std::size_t k = 0; k < plan_.frames.size(); ++k)
-      if (plan_.frames[k].holding[0])
-        held_.push_back(static_cast<int>(k));
+      if (plan_.frames[k].holding[0]) held_.push_back(static_cast<int>(k));
     ASSERT_GT(held_.size(), 40u);
     firstHeld_ = held_.front();
     middle_ = held_[held_.size() / 2];
@@ -167,8 +164,7 @@ TEST_F(OneArmPlanTest, ObjectTurningInTheGrip) {
 }
 
 TEST_F(OneArmPlanTest, WristOffTheGraspPoint) {
-  for (int k = middle_; k < middle_ + 3; ++k)
-    plan_.frames[k].objects[0].y += 0.002;
+  for (int k = middle_; k < middle_ + 3; ++k) plan_.frames[k].objects[0].y += 0.002;
   const ValidationReport report = validatePlan(scene_, plan_);
   expectOnlyKinds(report, {ViolationKind::WristOffGrasp});
   const Violation* v = firstOf(report, ViolationKind::WristOffGrasp);
@@ -212,8 +208,7 @@ TEST_F(OneArmPlanTest, FramesTooSparse) {
   sparse.frames.clear();
   for (std::size_t k = 0; k < plan_.frames.size(); ++k) {
     const bool inCarry = static_cast<int>(k) > firstHeld_ + 2 && static_cast<int>(k) < middle_;
-    if (!inCarry || k % 4 == 0)
-      sparse.frames.push_back(plan_.frames[k]);
+    if (!inCarry || k % 4 == 0) sparse.frames.push_back(plan_.frames[k]);
   }
   ASSERT_GT(largestStep(scene_, sparse), kOneArmStep);
   const ValidationReport report = validatePlan(scene_, sparse);
@@ -255,8 +250,7 @@ TEST_F(OneArmPlanTest, ArmNotAtRestAtTheEnd) {
 }
 
 TEST_F(OneArmPlanTest, RestIsComparedModuloTwoPi) {
-  for (double& q : plan_.frames.back().arms[0])
-    q += 2 * kPi;
+  for (double& q : plan_.frames.back().arms[0]) q += 2 * kPi;
   EXPECT_TRUE(validatePlan(scene_, plan_).valid()) << describe(validatePlan(scene_, plan_));
 }
 
@@ -288,10 +282,8 @@ TEST_F(OneArmPlanTest, FirstFrameNotAtZeroAndMakespanMismatch) {
   expectOnlyKinds(report, {ViolationKind::FrameTiming});
   EXPECT_THAT(firstOf(report, ViolationKind::FrameTiming)->message, HasSubstr("makespan"));
   plan_.makespan -= 1.0;
-  for (auto& f : plan_.frames)
-    f.t += 0.5;
-  for (auto& e : plan_.events)
-    e.t += 0.5;
+  for (auto& f : plan_.frames) f.t += 0.5;
+  for (auto& e : plan_.events) e.t += 0.5;
   plan_.makespan += 0.5;
   report = validatePlan(scene_, plan_);
   expectOnlyKinds(report, {ViolationKind::FrameTiming});
@@ -334,10 +326,8 @@ TEST_F(OneArmPlanTest, HoldInTheFirstFrameNeedsAnEventAtZero) {
   sequencing::Plan plan = plan_;
   plan.frames.erase(plan.frames.begin(), plan.frames.begin() + firstHeld_);
   const double t0 = plan.frames.front().t;
-  for (auto& f : plan.frames)
-    f.t -= t0;
-  for (auto& e : plan.events)
-    e.t -= t0;
+  for (auto& f : plan.frames) f.t -= t0;
+  for (auto& e : plan.events) e.t -= t0;
   plan.makespan -= t0;
   scene_.objects[0].initial = plan.frames.front().objects[0];
   EXPECT_TRUE(validatePlan(scene_, plan).valid()) << describe(validatePlan(scene_, plan));
@@ -453,8 +443,7 @@ TEST_F(TwoArmPlanTest, HandBuiltPlanIsValid) {
   EXPECT_TRUE(report.valid()) << describe(report);
   // Both arms hold the bar at once.
   bool both = false;
-  for (const auto& f : plan.frames)
-    both = both || (f.holding[0] && f.holding[1]);
+  for (const auto& f : plan.frames) both = both || (f.holding[0] && f.holding[1]);
   EXPECT_TRUE(both);
 }
 

@@ -21,8 +21,8 @@ struct ObjectQuery {
 
 /// Object `objectName` of the scene at `sceneRelativePath` moving from its initial pose to its
 /// goal, the other objects at their initial poses (or goals when `othersAtGoal`).
-inline ObjectQuery makeObjectQuery(const std::string& sceneRelativePath, const std::string& objectName,
-                                   bool othersAtGoal = false) {
+inline ObjectQuery makeObjectQuery(const std::string& sceneRelativePath,
+                                   const std::string& objectName, bool othersAtGoal = false) {
   ObjectQuery q;
   const Scene scene = loadScene(sourcePath(sceneRelativePath));
   q.geometry = std::make_shared<SceneGeometry>(scene);

@@ -16,7 +16,8 @@ namespace mamp::bench {
 std::string writeOmplReport(const SuiteResults& results, const std::string& dir);
 
 /// Writes report.md, pipeline.json and pipeline.csv into `dir`; returns the report's text.
-std::string writePipelineReport(const std::string& suite, const nlohmann::json& records, const std::string& dir);
+std::string writePipelineReport(const std::string& suite, const nlohmann::json& records,
+                                const std::string& dir);
 
 /// Runs ompl_benchmark_statistics on every .log file in `dir` into `dir`/benchmark.db. Returns
 /// false (and says why on stderr) when the tool is missing or fails.

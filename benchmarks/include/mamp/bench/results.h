@@ -24,9 +24,10 @@ struct RunRecord {
 
 struct PlannerResults {
   std::string label;
-  std::string plannerName;                   // OMPL's name in the log
+  std::string plannerName;                    // OMPL's name in the log
   std::map<std::string, std::string> params;  // after setup (SelfConfig values included)
   bool anytime = false;
+  std::string unsupported;  // why the planner cannot run on this query's space (no runs then)
   std::vector<RunRecord> runs;
 };
 

@@ -39,6 +39,16 @@ struct RandomWorlds {
   int obstacles = 10;
 };
 
+/// Random arm transit queries on a scene: the other arms at random collision-free configurations,
+/// the moving arm between two random free configurations that the straight joint-space motion
+/// cannot join (so every query needs a real search).
+struct RandomArmQueries {
+  std::string scene;
+  std::string arm;
+  int count = 0;
+  unsigned seed = 1;
+};
+
 /// A planner configuration of the pipeline suite: a --config file, under a label.
 struct PipelineSetup {
   std::string label;
@@ -60,8 +70,9 @@ struct Suite {
   std::vector<BenchPlanner> planners;
   std::vector<QuerySpec> queries;
   RandomWorlds randomWorlds;
-  std::vector<std::string> omplapp;  // problem .cfg names, looked up in --omplapp DIR
-  std::vector<std::string> scenes;   // pipeline suite
+  std::vector<RandomArmQueries> randomArmQueries;
+  std::vector<std::string> omplapp;   // problem .cfg names, looked up in --omplapp DIR
+  std::vector<std::string> scenes;    // pipeline suite
   std::vector<PipelineSetup> setups;  // pipeline suite
 };
 

@@ -17,12 +17,12 @@ namespace mamp::bench {
 
 struct RunOptions {
   std::string outputDir;
-  std::string omplappDir;    // folder of OMPL.app problems; empty: none
-  int shardIndex = 0;        // 0-based: this run does the work items i with i % shardCount == shardIndex
+  std::string omplappDir;  // folder of OMPL.app problems; empty: none
+  int shardIndex = 0;  // 0-based: this run does the work items i with i % shardCount == shardIndex
   int shardCount = 1;
-  std::optional<int> runs;   // overrides the suite's
+  std::optional<int> runs;  // overrides the suite's
   std::optional<double> timeLimit;
-  bool progress = true;      // a progress bar on stderr
+  bool progress = true;  // a progress bar on stderr
   /// Adds queries the benchmarks layer cannot build itself (OMPL.app problems, via the importer).
   std::function<std::vector<BenchQuery>(const Suite&, const std::string& omplappDir)> extraQueries;
 };

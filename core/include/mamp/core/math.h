@@ -28,7 +28,9 @@ inline double wrapAngle(double angle) {
 }
 
 /// Signed shortest rotation that takes `from` to `to`, in [-pi, pi).
-inline double angleDifference(double from, double to) { return wrapAngle(to - from); }
+inline double angleDifference(double from, double to) {
+  return wrapAngle(to - from);
+}
 
 inline Vec2 rotate(const Vec2& v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
@@ -36,7 +38,9 @@ inline Vec2 rotate(const Vec2& v, double angle) {
 }
 
 /// Cross product z-component of two planar vectors.
-inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Maps a point from the frame placed at `pose` into the world frame.
 inline Vec2 transformPoint(const Pose2& pose, const Vec2& local) {

@@ -20,10 +20,9 @@ double defaultCollisionStep(const Aabb2& workspace);
 double resolvedCollisionStep(const SpaceSettings& settings, const Aabb2& workspace);
 
 /// Object-only query: the object moves alone among the obstacles and the objects of `world`.
-ompl::base::SpaceInformationPtr makeObjectSpaceInformation(SceneGeometryPtr geometry, int object,
-                                                           std::vector<ObjectPlacement> world,
-                                                           const SpaceSettings& settings,
-                                                           std::vector<PosePredicate> predicates = {});
+ompl::base::SpaceInformationPtr makeObjectSpaceInformation(
+    SceneGeometryPtr geometry, int object, std::vector<ObjectPlacement> world,
+    const SpaceSettings& settings, std::vector<PosePredicate> predicates = {});
 
 /// Arm transit query: arm `arm` moves, every other arm stays at its entry in `arms`.
 ompl::base::SpaceInformationPtr makeArmSpaceInformation(SceneGeometryPtr geometry, int arm,

@@ -15,7 +15,7 @@ struct CheckResult {
   std::string subject;  // an object's name, or "arms"
   std::string check;    // e.g. "goal collision-free"
   bool passed = false;
-  std::string detail;   // why it failed, or what satisfied it
+  std::string detail;  // why it failed, or what satisfied it
 };
 
 struct CheckReport {

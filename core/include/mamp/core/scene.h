@@ -25,8 +25,8 @@ struct Obstacle {
 struct Arm {
   std::string name;
   Vec2 base;
-  double link1 = 0.0;  // base -> elbow
-  double link2 = 0.0;  // elbow -> wrist
+  double link1 = 0.0;      // base -> elbow
+  double link2 = 0.0;      // elbow -> wrist
   double linkWidth = 0.0;  // each link is a capsule of this diameter around its segment
   ArmConfig rest{};        // resting configuration
 };

@@ -2,11 +2,11 @@
 // is an object inside the workspace, clear of the obstacles, clear of another object; do two
 // arms collide. Objects never collide with arms (the arms move in a plane above them).
 //
-// Every test keeps a clearance c: a moving object stays c away from obstacles, other objects and the
-// workspace's walls; two arms' links stay 2c apart. Motions are checked at states no point of any
-// body travels more than the collision step s apart. With c = s/2, a body moving among still ones
-// that is clear at two consecutive checked states is clear all the way between them (each of its
-// points stays within s/2 of where it was or will be), and two bodies moving at once need twice
+// Every test keeps a clearance c: a moving object stays c away from obstacles, other objects and
+// the workspace's walls; two arms' links stay 2c apart. Motions are checked at states no point of
+// any body travels more than the collision step s apart. With c = s/2, a body moving among still
+// ones that is clear at two consecutive checked states is clear all the way between them (each of
+// its points stays within s/2 of where it was or will be), and two bodies moving at once need twice
 // that, which is why arms (which may move together) keep 2c. Checked paths are thus collision-free
 // in continuous time, not only at their samples. Two objects moving at once are tested with
 // objectsCollide(..., bothMoving = true).
@@ -43,12 +43,15 @@ class SceneGeometry {
   /// Index of the first obstacle the object overlaps at `pose`, or -1.
   int firstObstacleHit(int object, const Pose2& pose) const;
   /// `bothMoving`: both objects move at the same time, so they keep 2c instead of c.
-  bool objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB, bool bothMoving = false) const;
+  bool objectsCollide(int a, const Pose2& poseA, int b, const Pose2& poseB,
+                      bool bothMoving = false) const;
   /// Index into `world` of the first placed object hit, or -1.
-  int firstPlacementHit(int object, const Pose2& pose, const std::vector<ObjectPlacement>& world) const;
+  int firstPlacementHit(int object, const Pose2& pose,
+                        const std::vector<ObjectPlacement>& world) const;
 
   /// Inside the workspace, clear of every obstacle and of every placement in `world`.
-  bool objectPlacementFree(int object, const Pose2& pose, const std::vector<ObjectPlacement>& world) const;
+  bool objectPlacementFree(int object, const Pose2& pose,
+                           const std::vector<ObjectPlacement>& world) const;
 
   bool armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const;
   /// Index of the first other arm (configurations in `arms`, one per scene arm) that arm `a` at

@@ -15,7 +15,8 @@ namespace mamp {
 class SweptMotionValidator : public ompl::base::MotionValidator {
  public:
   /// Upper bound on how far any point of the body moves along the interpolated motion.
-  using DisplacementBound = std::function<double(const ompl::base::State*, const ompl::base::State*)>;
+  using DisplacementBound =
+      std::function<double(const ompl::base::State*, const ompl::base::State*)>;
 
   SweptMotionValidator(ompl::base::SpaceInformation* si, double maxStep, DisplacementBound bound);
   ~SweptMotionValidator() override;

@@ -40,7 +40,8 @@ class YamlReader {
   double positiveNumber(const YAML::Node& node, const std::string& what) const;
   long long integer(const YAML::Node& node, const std::string& what) const;
   /// An integer from `low` to `high`; anything else is an error naming the range.
-  long long integerInRange(const YAML::Node& node, const std::string& what, long long low, long long high) const;
+  long long integerInRange(const YAML::Node& node, const std::string& what, long long low,
+                           long long high) const;
   bool boolean(const YAML::Node& node, const std::string& what) const;
   std::string string(const YAML::Node& node, const std::string& what) const;
   /// A scalar as text, whatever its YAML type (used for planner parameters).

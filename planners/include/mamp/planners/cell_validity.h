@@ -18,7 +18,8 @@ class CellValidity {
  public:
   CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si)
       : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.allocState()) {
-    if (const auto* ignoring = dynamic_cast<const IgnoredValues*>(si.getStateValidityChecker().get())) {
+    if (const auto* ignoring =
+            dynamic_cast<const IgnoredValues*>(si.getStateValidityChecker().get())) {
       const std::vector<bool> ignored = ignoring->ignoredValues();
       for (unsigned axis = 0; axis < grid.dimension() && axis < ignored.size(); ++axis)
         if (ignored[axis]) ignoredAxes_.push_back(axis);

@@ -10,7 +10,8 @@ class DistancePotential : public GridPotential {
  public:
   std::string name() const override { return "distance"; }
   bool prepare(const StateGrid&, const ompl::base::SpaceInformationPtr& si, CellValidity&,
-               const ompl::base::State* goal, const ompl::base::PlannerTerminationCondition&) override {
+               const ompl::base::State* goal,
+               const ompl::base::PlannerTerminationCondition&) override {
     si_ = si;
     goal_ = goal;
     return true;

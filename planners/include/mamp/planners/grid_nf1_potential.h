@@ -14,8 +14,9 @@ namespace mamp::planners {
 class GridNf1Potential : public GridPotential {
  public:
   std::string name() const override { return "grid_nf1"; }
-  bool prepare(const StateGrid& grid, const ompl::base::SpaceInformationPtr& si, CellValidity& validity,
-               const ompl::base::State* goal, const ompl::base::PlannerTerminationCondition& ptc) override;
+  bool prepare(const StateGrid& grid, const ompl::base::SpaceInformationPtr& si,
+               CellValidity& validity, const ompl::base::State* goal,
+               const ompl::base::PlannerTerminationCondition& ptc) override;
   double value(std::size_t cell, const ompl::base::State* state) const override;
 
   std::size_t reachedCells() const { return reached_; }

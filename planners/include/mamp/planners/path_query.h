@@ -36,8 +36,9 @@ struct QueryOutcome {
 };
 
 /// Plans from `start` to `goal`. Anytime planners are told to stop at their first solution.
-QueryOutcome solvePathQuery(const ompl::base::SpaceInformationPtr& si, const ompl::base::State* start,
-                            const ompl::base::State* goal, const PlannerSpec& spec, const QueryOptions& options);
+QueryOutcome solvePathQuery(const ompl::base::SpaceInformationPtr& si,
+                            const ompl::base::State* start, const ompl::base::State* goal,
+                            const PlannerSpec& spec, const QueryOptions& options);
 
 /// "solved", "proved infeasible (no path at the grid's resolution)", "timeout", ...
 std::string describeOutcome(const QueryOutcome& outcome);

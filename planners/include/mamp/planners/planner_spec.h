@@ -25,7 +25,8 @@ struct ParamSetting {
 
 struct PlannerSpec {
   PlannerSpec() = default;
-  explicit PlannerSpec(std::string type, SourceLocation where = {}, std::vector<ParamSetting> params = {})
+  explicit PlannerSpec(std::string type, SourceLocation where = {},
+                       std::vector<ParamSetting> params = {})
       : type(std::move(type)), where(std::move(where)), params(std::move(params)) {}
 
   std::string type = "pf";

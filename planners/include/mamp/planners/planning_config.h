@@ -42,6 +42,7 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
 void validatePlanningConfig(const PlanningConfig& config);
 
 /// Reads one planner: a name ("RRTConnect") or a mapping {type: RRTConnect, range: 0.5, ...}.
-PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node, const std::string& what);
+PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node,
+                            const std::string& what);
 
 }  // namespace mamp::planners

@@ -56,7 +56,8 @@ class StateGrid {
   bool adjacentOrSame(std::size_t a, std::size_t b) const;
 
  private:
-  void addAxes(const ompl::base::StateSpace* space, bool insideSE2, const GridResolution& resolution);
+  void addAxes(const ompl::base::StateSpace* space, bool insideSE2,
+               const GridResolution& resolution);
   unsigned coordinate(std::size_t cell, unsigned axis) const {
     return static_cast<unsigned>((cell / strides_[axis]) % axes_[axis].cells);
   }

@@ -32,8 +32,9 @@ class WorkspaceNf1Potential : public GridPotential {
                         double epsilon);
 
   std::string name() const override { return "workspace_nf1"; }
-  bool prepare(const StateGrid& grid, const ompl::base::SpaceInformationPtr& si, CellValidity& validity,
-               const ompl::base::State* goal, const ompl::base::PlannerTerminationCondition& ptc) override;
+  bool prepare(const StateGrid& grid, const ompl::base::SpaceInformationPtr& si,
+               CellValidity& validity, const ompl::base::State* goal,
+               const ompl::base::PlannerTerminationCondition& ptc) override;
   double value(std::size_t cell, const ompl::base::State* state) const override;
 
   const std::vector<Vec2>& controlPoints() const { return controlPoints_; }

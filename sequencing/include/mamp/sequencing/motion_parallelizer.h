@@ -24,7 +24,7 @@
 namespace mamp::sequencing {
 
 struct OverlapRecord {
-  std::string first;         // e.g. "ARM_1 (OBJ_3)"
+  std::string first;  // e.g. "ARM_1 (OBJ_3)"
   std::string second;
   double firstDuration = 0.0;  // seconds of the first path
   double overlap = 0.0;        // seconds the second now runs alongside the first
@@ -39,7 +39,9 @@ struct ParallelizationReport {
   std::string strategy;   // which overlap strategy gave the schedule: backward or forward
   std::vector<OverlapRecord> overlaps;
 
-  double ratio() const { return sequentialMakespan > 0.0 ? parallelMakespan / sequentialMakespan : 1.0; }
+  double ratio() const {
+    return sequentialMakespan > 0.0 ? parallelMakespan / sequentialMakespan : 1.0;
+  }
 };
 
 class MotionParallelizer {

@@ -21,8 +21,8 @@ namespace mamp::sequencing {
 
 struct StageTimes {
   double preliminaryChecks = 0.0;
-  double sequencing = 0.0;    // object-only queries
-  double armPlanning = 0.0;   // graspable object paths, grasp choice, transit paths
+  double sequencing = 0.0;   // object-only queries
+  double armPlanning = 0.0;  // graspable object paths, grasp choice, transit paths
   double parallelization = 0.0;
   double frames = 0.0;
   double total = 0.0;

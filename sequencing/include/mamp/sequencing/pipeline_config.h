@@ -15,7 +15,8 @@ struct PipelineConfig {
   double maxJointSpeed = 1.0;  // rad/s, every joint
   double maxStep = 0.0;        // plan frame density; 0: 1 % of the workspace's shorter side
   bool parallelize = true;     // motion parallelization (paper, section 6)
-  std::string parallelizer = "best";  // backward (the paper's) | forward | best (both, keep the shorter)
+  std::string parallelizer =
+      "best";  // backward (the paper's) | forward | best (both, keep the shorter)
 };
 
 /// Keys read here in addition to planners::planningConfigKeys().

@@ -24,8 +24,8 @@ struct HeldGrasp {
 
 struct PlanFrame {
   double t = 0.0;
-  std::vector<ArmConfig> arms;                   // one per scene arm
-  std::vector<Pose2> objects;                    // one per scene object
+  std::vector<ArmConfig> arms;                    // one per scene arm
+  std::vector<Pose2> objects;                     // one per scene object
   std::vector<std::optional<HeldGrasp>> holding;  // one per scene arm
 };
 

@@ -84,7 +84,8 @@ class ScheduleTimeline {
   bool objectMovesAt(int object, double t) const;
 
  private:
-  static const ScheduledMotion* latestStarted(const std::vector<const ScheduledMotion*>& motions, double t);
+  static const ScheduledMotion* latestStarted(const std::vector<const ScheduledMotion*>& motions,
+                                              double t);
 
   const Scene* scene_;
   std::vector<std::vector<const ScheduledMotion*>> armMotions_;
