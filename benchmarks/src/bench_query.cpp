@@ -156,7 +156,8 @@ std::vector<BenchQuery> randomArmQueries(const Suite& suite, const RandomArmQuer
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   const auto randomConfig = [&] { return ArmConfig{angle(rng), angle(rng), angle(rng)}; };
   std::vector<BenchQuery> queries;
-  for (int attempt = 0; static_cast<int>(queries.size()) < spec.count && attempt < 100000; ++attempt) {
+  for (int attempt = 0; static_cast<int>(queries.size()) < spec.count && attempt < 100000;
+       ++attempt) {
     // The other arms somewhere free of each other, the moving arm's start and goal free of them,
     // and the straight motion between those blocked.
     std::vector<ArmConfig> arms = geometry->restConfigs();
@@ -177,12 +178,13 @@ std::vector<BenchQuery> randomArmQueries(const Suite& suite, const RandomArmQuer
     if (!q.si->isValid(q.start->get()) || !q.si->isValid(q.goal->get()) ||
         q.si->checkMotion(q.start->get(), q.goal->get()))
       continue;
-    q.label = scene.name + " " + spec.arm + " random transit " + std::to_string(queries.size() + 1) + " (seed " +
-              std::to_string(spec.seed) + ")";
+    q.label = scene.name + " " + spec.arm + " random transit " +
+              std::to_string(queries.size() + 1) + " (seed " + std::to_string(spec.seed) + ")";
     queries.push_back(finish(std::move(q)));
   }
   if (static_cast<int>(queries.size()) < spec.count)
-    fail(suite, "could not draw " + std::to_string(spec.count) + " blocked transit queries for " + spec.arm);
+    fail(suite, "could not draw " + std::to_string(spec.count) + " blocked transit queries for " +
+                    spec.arm);
   return queries;
 }
 

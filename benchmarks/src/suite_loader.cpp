@@ -76,10 +76,10 @@ QuerySpec readQuery(const YamlReader& reader, const YAML::Node& node) {
 Suite loadSuite(const std::string& path) {
   const YamlReader reader(path);
   const YAML::Node root = reader.parseFile();
-  reader.expectMapping(
-      root, "the suite",
-      {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify", "first_solution",
-       "planners", "queries", "random_worlds", "random_arm_queries", "omplapp", "scenes", "configs"});
+  reader.expectMapping(root, "the suite",
+                       {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify",
+                        "first_solution", "planners", "queries", "random_worlds",
+                        "random_arm_queries", "omplapp", "scenes", "configs"});
   Suite suite;
   suite.file = path;
   suite.name = reader.string(reader.require(root, "name", "the suite"), "suite name");
@@ -130,8 +130,10 @@ Suite loadSuite(const std::string& path) {
         RandomArmQueries r;
         r.scene = reader.string(reader.require(q, "scene", "random arm queries"), "scene");
         r.arm = reader.string(reader.require(q, "arm", "random arm queries"), "arm");
-        r.count = static_cast<int>(reader.integerInRange(reader.require(q, "count", "random arm queries"), "count", 1, 10000));
-        if (q["seed"]) r.seed = static_cast<unsigned>(reader.integerInRange(q["seed"], "seed", 1, 0xffffffffLL));
+        r.count = static_cast<int>(reader.integerInRange(
+            reader.require(q, "count", "random arm queries"), "count", 1, 10000));
+        if (q["seed"])
+          r.seed = static_cast<unsigned>(reader.integerInRange(q["seed"], "seed", 1, 0xffffffffLL));
         suite.randomArmQueries.push_back(r);
       }
     }
