@@ -59,7 +59,11 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
     outcome.expandedCells = pf->expandedCells();
     outcome.provedInfeasible = pf->provedInfeasible();
   }
-  if (options.countGraph) {
+  if (const auto* pf = dynamic_cast<const PotentialField*>(planner.get());
+      options.countGraph && pf) {
+    outcome.graphVertices =
+        pf->reachedCells();  // without building a PlannerData of millions of cells
+  } else if (options.countGraph) {
     ob::PlannerData data(si);
     planner->getPlannerData(data);
     outcome.graphVertices = data.numVertices();

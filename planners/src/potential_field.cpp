@@ -101,7 +101,7 @@ void PotentialField::clear() {
   ob::Planner::clear();
   parentDirection_.clear();
   parentDirection_.shrink_to_fit();
-  expanded_ = validityChecks_ = motionChecks_ = 0;
+  expanded_ = validityChecks_ = motionChecks_ = reached_ = 0;
   potentialSeconds_ = 0.0;
   provedInfeasible_ = false;
   startCell_ = StateGrid::kNoCell;
@@ -155,7 +155,7 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   goal->sampleGoal(scratch.goal);
   if (!si_->isValid(scratch.goal)) return ob::PlannerStatus::INVALID_GOAL;
 
-  expanded_ = validityChecks_ = motionChecks_ = 0;
+  expanded_ = validityChecks_ = motionChecks_ = reached_ = 0;
   potentialSeconds_ = 0.0;
   provedInfeasible_ = false;
   if (directConnection_) {
@@ -182,6 +182,7 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   const std::size_t goalCell = grid.cellOf(scratch.goal);
   startCell_ = grid.cellOf(start);
   parentDirection_[startCell_] = kRootDirection;
+  reached_ = 1;
 
   std::vector<OpenCell> storage;
   storage.reserve(1u << 14);
@@ -222,6 +223,7 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
       ++motionChecks_;
       if (!si_->checkMotion(current, scratch.next)) continue;  // another parent may still reach n
       parentDirection_[n] = static_cast<std::uint8_t>(d + 1);
+      ++reached_;
       double u = potential_->value(n, scratch.next);
       // A potential may rule out a cell next to the goal cell (a wavefront only steps along one
       // axis), yet the straight connection to the goal from it may be free: keep such cells.

@@ -131,6 +131,7 @@ TEST(PotentialField, ProvesAWalledOffGoalInfeasibleAfterExpandingEveryReachableC
   ob::PlannerData data(q.si);
   run.planner->getPlannerData(data);
   EXPECT_EQ(data.numVertices(), run.planner->expandedCells());
+  EXPECT_EQ(run.planner->reachedCells(), data.numVertices());
 }
 
 TEST(PotentialField, ReportsTimeoutWhenTheTerminationConditionFires) {

@@ -74,6 +74,8 @@ class PotentialField : public ompl::base::Planner {
   /// True when the last solve expanded every reachable cell without reaching the goal.
   bool provedInfeasible() const { return provedInfeasible_; }
   std::uint64_t expandedCells() const { return expanded_; }
+  /// Cells the search reached (its tree's vertices, as getPlannerData lists them).
+  std::uint64_t reachedCells() const { return reached_; }
   std::uint64_t validityChecks() const { return validityChecks_; }
   std::uint64_t motionChecks() const { return motionChecks_; }
   /// Seconds spent preparing the potential in the last solve.
@@ -109,6 +111,7 @@ class PotentialField : public ompl::base::Planner {
   std::size_t startCell_ = StateGrid::kNoCell;
   bool provedInfeasible_ = false;
   std::uint64_t expanded_ = 0;
+  std::uint64_t reached_ = 0;
   std::uint64_t validityChecks_ = 0;
   std::uint64_t motionChecks_ = 0;
   double potentialSeconds_ = 0.0;
