@@ -16,6 +16,7 @@ add_library(mamp_core
   src/scene.cpp
   src/scene_geometry.cpp
   src/scene_loader.cpp
+  src/scene_writer.cpp
   src/swept_motion_validator.cpp
   src/yaml_reader.cpp
 )

@@ -31,6 +31,7 @@
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/input_error.h"
 #include "mamp/core/scene_loader.h"
+#include "mamp/core/scene_writer.h"
 
 namespace mamp::import {
 
@@ -47,18 +48,6 @@ using BgRing = BgPolygon::ring_type;
 // Numbers as text
 
 /// The shortest text that reads back as the same double ("55", "0.01", "-36.98").
-std::string formatNumber(double value) {
-  if (value == 0.0) value = 0.0;  // no "-0"
-  std::array<char, 64> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  if (error != std::errc()) return std::to_string(value);
-  return std::string(buffer.data(), end);
-}
-
-std::string formatPoint(const Vec2& p) {
-  return "[" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + "]";
-}
-
 std::string trim(const std::string& text) {
   const auto begin = text.find_first_not_of(" \t\r\n");
   if (begin == std::string::npos) return "";
@@ -737,29 +726,6 @@ std::string describeBox(const Aabb2& box) {
   return "[" + formatPoint(box.min) + ", " + formatPoint(box.max) + "]";
 }
 
-std::string quotedYaml(const std::string& text) {
-  std::string out = "\"";
-  for (char ch : text) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
-}
-
-void writePolygon(std::ostringstream& out, const Polygon& polygon, const std::string& indent) {
-  out << "[";
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    if (i > 0) out << ((i % 4 == 0) ? ",\n" + indent : ", ");
-    out << formatPoint(polygon.vertices[i]);
-  }
-  out << "]";
-}
-
-std::string formatPose(const Pose2& pose) {
-  return "[" + formatNumber(pose.x) + ", " + formatNumber(pose.y) + ", " +
-         formatNumber(pose.theta) + "]";
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -923,44 +889,6 @@ std::vector<Polygon> splitHoles(const PolygonWithHoles& polygon) {
     }
     if (!again) return pieces;
   }
-}
-
-std::string sceneToYaml(const Scene& scene, const std::string& comment) {
-  std::ostringstream out;
-  if (!comment.empty()) {
-    std::istringstream lines(comment);
-    for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  }
-  out << "name: " << quotedYaml(scene.name) << "\n";
-  out << "workspace: {min: " << formatPoint(scene.workspace.min)
-      << ", max: " << formatPoint(scene.workspace.max) << "}\n";
-  if (scene.obstacles.empty()) {
-    out << "obstacles: []\n";
-  } else {
-    out << "obstacles:\n";
-    for (const auto& obstacle : scene.obstacles) {
-      out << "  - name: " << quotedYaml(obstacle.name) << "\n    polygon: ";
-      writePolygon(out, obstacle.polygon, "      ");
-      out << "\n";
-    }
-  }
-  out << "arms: []\n";  // the importer's scenes are pure object-path problems
-  out << "objects:\n";
-  for (const auto& object : scene.objects) {
-    out << "  - name: " << quotedYaml(object.name) << "\n    polygon: ";
-    writePolygon(out, object.polygon, "      ");
-    out << "\n    arms_required: " << object.armsRequired << "\n    grasps: [";
-    for (std::size_t i = 0; i < object.grasps.size(); ++i)
-      out << (i ? ", " : "") << formatPoint(object.grasps[i]);
-    out << "]\n    initial: " << formatPose(object.initial) << "\n";
-    if (object.goal) out << "    goal: " << formatPose(*object.goal) << "\n";
-  }
-  if (scene.planning.node && scene.planning.node.IsMap() && scene.planning.node.size() > 0) {
-    YAML::Emitter emitter;
-    emitter << YAML::Flow << scene.planning.node;
-    out << "planning: " << emitter.c_str() << "\n";
-  }
-  return out.str();
 }
 
 ImportResult importOmplApp(const std::string& cfgFile, const std::string& outputFile) {

@@ -82,8 +82,4 @@ struct ImportResult {
 /// in place for inspection).
 ImportResult importOmplApp(const std::string& cfgFile, const std::string& outputFile);
 
-/// The scene as YAML text in the binding format (docs/scene-format.md); `comment` becomes the
-/// first line, as a YAML comment.
-std::string sceneToYaml(const Scene& scene, const std::string& comment = "");
-
 }  // namespace mamp::import
