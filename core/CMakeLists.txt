@@ -6,6 +6,7 @@ add_library(mamp_core
   src/collision.cpp
   src/convex_decomposition.cpp
   src/exact_geometry.cpp
+  src/goal_edit.cpp
   src/grasping.cpp
   src/input_error.cpp
   src/object_space.cpp
