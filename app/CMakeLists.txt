@@ -17,6 +17,32 @@ target_include_directories(mamp_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mamp_import PUBLIC mamp_core PRIVATE assimp::assimp Boost::boost)
 mamp_set_warnings(mamp_import)
 
+# The graphic simulator behind `mamp view`: a session (scene, goals, plans) served over HTTP
+# with cpp-httplib to a page (app/viewer/assets/) compiled into the program.
+set(mamp_viewer_assets
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/assets/index.html
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/assets/viewer.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/assets/viewer.js
+)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+          "-DINPUTS=${mamp_viewer_assets}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+  DEPENDS ${mamp_viewer_assets} ${PROJECT_SOURCE_DIR}/cmake/EmbedAssets.cmake
+  COMMENT "Embedding the viewer's page"
+  VERBATIM)
+add_library(mamp_viewer
+  viewer/scene_json.cpp
+  viewer/viewer_server.cpp
+  viewer/viewer_session.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp
+)
+target_include_directories(mamp_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mamp_viewer
+  PUBLIC mamp_sequencing mamp_planners mamp_core nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::HTTPLIB)
+mamp_set_warnings(mamp_viewer)
+
 # The command-line program: one file per sub-command under cli/.
 add_executable(mamp
   main.cpp
@@ -31,9 +57,10 @@ add_executable(mamp
   cli/render_command.cpp
   cli/scene_options.cpp
   cli/validate_command.cpp
+  cli/view_command.cpp
 )
 target_include_directories(mamp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mamp PRIVATE mamp_bench mamp_import mamp_render mamp_sequencing mamp_planners mamp_core CLI11::CLI11)
+target_link_libraries(mamp PRIVATE mamp_bench mamp_import mamp_render mamp_viewer mamp_sequencing mamp_planners mamp_core CLI11::CLI11)
 # `mamp bench` finds benchmarks/plot_results.py in the source tree.
 target_compile_definitions(mamp PRIVATE MAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mamp_set_warnings(mamp)

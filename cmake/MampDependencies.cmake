@@ -10,6 +10,9 @@ find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# Debian builds cpp-httplib as a library with TLS and compression on; its .pc carries the
+# matching CPPHTTPLIB_* definitions.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Debian's OMPL config only sets variables; wrap them in a target. Never use `pkg-config ompl`:
 # it forces -std=c++14.

@@ -10,6 +10,7 @@ std::unique_ptr<Command> makeValidateCommand();
 std::unique_ptr<Command> makePlanCommand();
 std::unique_ptr<Command> makeBenchCommand();
 std::unique_ptr<Command> makeImportOmplAppCommand();
+std::unique_ptr<Command> makeViewCommand();
 
 std::vector<std::unique_ptr<Command>> makeCommands() {
   std::vector<std::unique_ptr<Command>> commands;
@@ -21,6 +22,7 @@ std::vector<std::unique_ptr<Command>> makeCommands() {
   commands.push_back(makeBenchCommand());
   commands.push_back(makeValidateCommand());
   commands.push_back(makeImportOmplAppCommand());
+  commands.push_back(makeViewCommand());
   return commands;
 }
 
