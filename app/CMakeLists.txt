@@ -50,6 +50,8 @@ add_executable(mamp
   cli/check_command.cpp
   cli/commands.cpp
   cli/import_omplapp_command.cpp
+  cli/option_checks.cpp
+  cli/output_checks.cpp
   cli/plan_command.cpp
   cli/planners_command.cpp
   cli/planning_options.cpp

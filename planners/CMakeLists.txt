@@ -2,6 +2,7 @@
 add_library(mamp_planners
   src/grid_nf1_potential.cpp
   src/nf1.cpp
+  src/param_value_check.cpp
   src/path_query.cpp
   src/planner_registry.cpp
   src/planner_spec.cpp

@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/option_checks.h"
 #include "import/omplapp_import.h"
 #include "mamp/bench/report.h"
 #include "mamp/bench/suite_runner.h"
@@ -55,7 +56,7 @@ class BenchCommand : public Command {
     app.add_option("--runs", runs_, "Runs per planner and query (overrides the suite)")
         ->check(CLI::Range(1, 100000));
     app.add_option("--time-limit", timeLimit_, "Seconds per run (overrides the suite)")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveFiniteNumber());
     app.add_flag("--merge", merge_,
                  "Only merge the shards' results already in the output folder into one report");
     app.add_flag("--no-plots", noPlots_, "Do not draw PNG plots");

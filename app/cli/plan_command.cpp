@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/output_checks.h"
 #include "cli/planning_options.h"
 #include "cli/scene_options.h"
 #include "mamp/sequencing/pipeline.h"
@@ -39,6 +40,7 @@ class PlanCommand : public Command {
   }
 
   int run() override {
+    if (!output_.empty()) checkOutputFile(output_, "--output");
     const Scene scene = scene_.load();
     PipelineConfig config = planning_.load(scene);
     if (noParallelize_) config.parallelize = false;

@@ -3,6 +3,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "cli/option_checks.h"
+
 namespace mamp::cli {
 
 void PlanningOptions::addTo(CLI::App& app) {
@@ -10,7 +12,8 @@ void PlanningOptions::addTo(CLI::App& app) {
                  "Planner configuration file (YAML; overrides the scene's planning block)");
   app.add_option("--seed", seed, "Random seed for the sampling planners")
       ->check(CLI::Range(1u, 0xffffffffu));
-  app.add_option("--time-limit", timeLimit, "Seconds per path query")->check(CLI::PositiveNumber);
+  app.add_option("--time-limit", timeLimit, "Seconds per path query")
+      ->check(positiveFiniteNumber());
   app.add_flag("-v,--verbose", verbose, "Show OMPL's log messages");
 }
 
@@ -27,7 +30,7 @@ sequencing::PipelineConfig PlanningOptions::load(const Scene& scene) const {
   // Seeding only repeats runs if it happens before the first RNG, i.e. the first planner.
   ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_ERROR);
   ompl::RNG::setSeed(config.planning.seed);
-  planners::validatePlanningConfig(config.planning);
+  planners::validatePlanningConfig(config.planning, scene.workspace);
   return config;
 }
 

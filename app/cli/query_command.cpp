@@ -9,8 +9,10 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/output_checks.h"
 #include "cli/planning_options.h"
 #include "cli/scene_options.h"
+#include "mamp/core/goal_edit.h"
 #include "mamp/core/input_error.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/planners/path_query.h"
@@ -42,7 +44,9 @@ class QueryCommand : public Command {
         "--planner", planner_,
         "Planner name (see `mamp planners`); default: the configuration's object_planner");
     app.add_option("--param", params_, "Planner parameter key=value (repeatable)");
-    app.add_option("--others", others_, "Where the other objects are: initial or goal")
+    app.add_option("--others", others_,
+                   "Where the other objects are: initial or goal (an object without a goal stays "
+                   "at its initial pose)")
         ->check(CLI::IsMember({"initial", "goal"}));
     app.add_option("--runs", runs_, "Repeat the query and report medians")
         ->check(CLI::Range(1, 10000));
@@ -50,6 +54,7 @@ class QueryCommand : public Command {
   }
 
   int run() override {
+    if (!output_.empty()) checkOutputFile(output_, "--output", {".png", ".svg"});
     const Scene scene = scene_.load();
     const planners::PlanningConfig config = planning_.load(scene).planning;
     planners::PlannerSpec spec = config.objectPlanner;
@@ -63,9 +68,7 @@ class QueryCommand : public Command {
     }
     planners::validatePlannerSpec(spec);
 
-    const int object = scene.objectIndex(object_);
-    if (object < 0)
-      throw InputError("--object", 0, 0, "no object named '" + object_ + "' in " + scene_.path);
+    const int object = requireObject(scene, object_, "--object");
     const MovableObject& obj = scene.objects[object];
     if (!obj.goal)
       throw InputError(scene_.path, 0, 0,
@@ -112,7 +115,13 @@ class QueryCommand : public Command {
     std::cout << "expanded " << static_cast<long long>(median(cells)) << " cells, graph "
               << static_cast<long long>(median(vertices)) << " vertices\n";
 
-    if (!output_.empty()) drawPath(scene, object, world, last);
+    if (!output_.empty()) {
+      try {
+        drawPath(scene, object, world, last);
+      } catch (const render::OutputFileError& e) {
+        throw InputError("--output", 0, 0, e.what());
+      }
+    }
     return last.solved ? kSuccess : kNoPlan;
   }
 

@@ -6,6 +6,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/output_checks.h"
 #include "cli/scene_options.h"
 #include "mamp/core/input_error.h"
 #include "mamp/sequencing/plan_io.h"
@@ -30,6 +31,7 @@ class RenderCommand : public Command {
     app.add_option("--at", at_, "Draw the plan at this one time (seconds) instead of a sheet");
   }
   int run() override {
+    checkOutputFile(output_, "--output", {".png", ".svg"});
     const Scene scene = scene_.load();
     const std::optional<sequencing::Plan> plan =
         plan_.empty() ? std::nullopt

@@ -5,6 +5,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/option_checks.h"
 #include "cli/scene_options.h"
 #include "mamp/sequencing/plan_io.h"
 #include "mamp/sequencing/plan_validator.h"
@@ -25,7 +26,7 @@ class ValidateCommand : public Command {
         ->required();
     app.add_option("--max-violations", maxPrinted_,
                    "Print at most this many violations (0: all); the summary counts them all")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegativeFiniteNumber());
     app.add_flag("-q,--quiet", quiet_, "Print the summary line only");
   }
   int run() override {

@@ -62,7 +62,7 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
     if (options.timeLimit) config.planning.timeLimit = *options.timeLimit;
     config.planning.seed = suite.seed + static_cast<unsigned>(item.run);
     reseed(config.planning.seed);
-    planners::validatePlanningConfig(config.planning);
+    planners::validatePlanningConfig(config.planning, scene.workspace);
 
     auto geometry = std::make_shared<const SceneGeometry>(
         scene, planners::resolvedClearance(config.planning, scene.workspace));

@@ -34,6 +34,12 @@ bool canReach(const Arm& arm, const Vec2& point) {
          d >= std::abs(arm.link1 - arm.link2) - kReachTolerance;
 }
 
+bool reachesWithMargin(const Arm& arm, const Vec2& point, double margin) {
+  if (margin <= 0.0) return canReach(arm, point);
+  const double d = (point - arm.base).norm();
+  return d <= arm.link1 + arm.link2 - margin && d >= std::abs(arm.link1 - arm.link2) + margin;
+}
+
 std::optional<ArmConfig> inverseKinematics(const Arm& arm, const Vec2& point, double wristAngle,
                                            ElbowBranch branch) {
   if (!canReach(arm, point)) return std::nullopt;

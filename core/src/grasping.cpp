@@ -61,14 +61,11 @@ std::optional<std::vector<ArmConfig>> graspConfiguration(const SceneGeometry& ge
   std::vector<ArmConfig> configs;
   std::vector<ArmConfig> placed = arms;
   for (const auto& hold : grasp.holds) {
-    if (reachMargin > 0.0) {
-      const Arm& arm = scene.arms[hold.arm];
-      const double d =
-          (transformPoint(pose, scene.objects[object].grasps[hold.graspPoint]) - arm.base).norm();
-      if (d > arm.link1 + arm.link2 - reachMargin ||
-          d < std::abs(arm.link1 - arm.link2) + reachMargin)
-        return std::nullopt;
-    }
+    if (reachMargin > 0.0 &&
+        !reachesWithMargin(scene.arms[hold.arm],
+                           transformPoint(pose, scene.objects[object].grasps[hold.graspPoint]),
+                           reachMargin))
+      return std::nullopt;
     auto q = holdConfiguration(scene, object, pose, hold);
     if (!q) return std::nullopt;
     configs.push_back(*q);

@@ -10,6 +10,13 @@ namespace mamp {
 
 namespace ob = ompl::base;
 
+namespace {
+// OMPL refuses fractions outside (0, 1); the configuration keeps real steps far inside.
+double resolutionFraction(double fraction) {
+  return std::clamp(fraction, 1e-9, 0.5);
+}
+}  // namespace
+
 double defaultCollisionStep(const Aabb2& workspace) {
   return 0.01 * std::min(workspace.width(), workspace.height());
 }
@@ -39,7 +46,7 @@ ob::SpaceInformationPtr makeObjectSpaceInformation(SceneGeometryPtr geometry, in
                radius * std::abs(angleDifference(pa.theta, pb.theta));
       }));
   // OMPL's own interpolation helpers use this fraction; keep it at the same physical step.
-  si->setStateValidityCheckingResolution(std::min(1.0, step / space->getMaximumExtent()));
+  si->setStateValidityCheckingResolution(resolutionFraction(step / space->getMaximumExtent()));
   si->setup();
   return si;
 }
@@ -60,7 +67,8 @@ ob::SpaceInformationPtr makeArmSpaceInformation(SceneGeometryPtr geometry, int a
         return maxLinkDisplacement(model, armConfigOf(a), armConfigOf(b));
       }));
   const double radiansPerStep = step / (model.link1 + 2.0 * model.link2);
-  si->setStateValidityCheckingResolution(std::min(1.0, radiansPerStep / space->getMaximumExtent()));
+  si->setStateValidityCheckingResolution(
+      resolutionFraction(radiansPerStep / space->getMaximumExtent()));
   si->setup();
   return si;
 }

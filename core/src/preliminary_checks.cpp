@@ -1,6 +1,7 @@
 #include "mamp/core/preliminary_checks.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include "mamp/core/grasping.h"
 
@@ -91,13 +92,14 @@ class Checker {
     std::vector<std::string> reaching;  // names of the arms that reach some grasp point
     for (int a = 0; a < arms; ++a) {
       for (int g = 0; g < points; ++g)
-        reaches[a][g] = canReach(scene_.arms[a], transformPoint(pose, obj.grasps[g]));
+        reaches[a][g] =
+            reachesWithMargin(scene_.arms[a], transformPoint(pose, obj.grasps[g]), reachMargin_);
       if (std::find(reaches[a].begin(), reaches[a].end(), true) != reaches[a].end())
         reaching.push_back(scene_.arms[a].name);
     }
     const std::string who = joined(reaching);
     if (obj.armsRequired == 1) {
-      if (reaching.empty()) return "no arm reaches any of its grasp points";
+      if (reaching.empty()) return "no arm reaches any of its grasp points" + marginNote();
       // Name the collisions: each reaching arm, holding, against the arms at rest.
       std::vector<std::string> hits;
       const auto rest = geometry_.restConfigs();
@@ -121,9 +123,18 @@ class Checker {
             pair = a1 != a2 && g1 != g2 && reaches[a1][g1] && reaches[a2][g2];
     const std::string noPair = "no two distinct arms reach two distinct grasp points";
     if (pair) return noPair + " without colliding";
-    if (reaching.empty()) return noPair + ": no arm reaches any";
-    if (reaching.size() == 1) return noPair + ": only " + who + " reaches any";
-    return noPair + ": " + who + " reach only the same one";
+    if (reaching.empty()) return noPair + ": no arm reaches any" + marginNote();
+    if (reaching.size() == 1) return noPair + ": only " + who + " reaches any" + marginNote();
+    return noPair + ": " + who + " reach only the same one" + marginNote();
+  }
+
+  // Arm planning keeps grasp points a collision step inside the reach; say so, since a point
+  // just inside the bare reach then fails too.
+  std::string marginNote() const {
+    if (reachMargin_ <= 0.0) return "";
+    std::ostringstream out;
+    out << " (at least " << reachMargin_ << " inside the reach, the collision step)";
+    return out.str();
   }
 
   static std::string joined(const std::vector<std::string>& names) {

@@ -1,20 +1,22 @@
 #include "mamp/core/scene_loader.h"
 
+#include <cmath>
 #include <map>
 #include <sstream>
 
 #include "mamp/core/exact_geometry.h"
+#include "mamp/core/scene_writer.h"
 #include "mamp/core/yaml_reader.h"
 
 namespace mamp {
 
 namespace {
 
-std::string formatPoint(const Vec2& p) {
-  std::ostringstream out;
-  out << "[" << p.x() << ", " << p.y() << "]";
-  return out.str();
-}
+constexpr double kMinWorkspaceSide = 1e-6;
+constexpr double kMaxWorkspaceSide = 1e9;
+// The convex decomposition is quadratic to cubic in the vertex count: 1000 vertices take well
+// under a second, 8000 minutes.
+constexpr std::size_t kMaxPolygonVertices = 1000;
 
 class SceneParser {
  public:
@@ -64,6 +66,14 @@ class SceneParser {
     if (box.max.x() <= box.min.x() || box.max.y() <= box.min.y())
       reader_.fail(node, "workspace max " + formatPoint(box.max) + " must be greater than min " +
                              formatPoint(box.min) + " in x and y");
+    // Grids, steps and tolerances scale with the workspace; keep its sides within what doubles
+    // resolve comfortably.
+    const Vec2 size = box.max - box.min;
+    if (!std::isfinite(size.x()) || !std::isfinite(size.y()) ||
+        size.maxCoeff() > kMaxWorkspaceSide || size.minCoeff() < kMinWorkspaceSide)
+      reader_.fail(node, "workspace sides " + formatPoint(size) + " must lie between " +
+                             formatNumber(kMinWorkspaceSide) + " and " +
+                             formatNumber(kMaxWorkspaceSide));
     return box;
   }
 
@@ -80,6 +90,10 @@ class SceneParser {
   Polygon parsePolygon(const YAML::Node& node, const std::string& owner) {
     const YAML::Node polygonNode = reader_.require(node, "polygon", owner);
     Polygon polygon{reader_.points(polygonNode, owner + " polygon")};
+    if (polygon.size() > kMaxPolygonVertices)
+      reader_.fail(polygonNode, owner + " polygon has " + std::to_string(polygon.size()) +
+                                    " vertices; at most " + std::to_string(kMaxPolygonVertices) +
+                                    " are supported (split or simplify it)");
     if (auto defect = exact::polygonDefect(polygon))
       reader_.fail(polygonNode, owner + " polygon " + *defect +
                                     "; expected a simple polygon with >= 3 vertices");
@@ -159,6 +173,11 @@ class SceneParser {
         reader_.fail(graspsNode[i], owner + " grasp " + std::to_string(i) + " " +
                                         formatPoint(object.grasps[i]) +
                                         " lies outside the object's polygon");
+      for (std::size_t j = 0; j < i; ++j)
+        if (object.grasps[i] == object.grasps[j])
+          reader_.fail(graspsNode[i], owner + " grasp " + std::to_string(i) + " " +
+                                          formatPoint(object.grasps[i]) + " repeats grasp " +
+                                          std::to_string(j));
     }
 
     reader_.require(node, "initial", owner);

@@ -35,14 +35,22 @@ bool isYamlNonFinite(const std::string& text) {
   for (const char* word : {".inf", ".Inf", ".INF"})
     if (body == word) return true;
   for (const char* word : {".nan", ".NaN", ".NAN"})
-    if (text == word) return true;
+    if (body == word) return true;
   return false;
 }
 }  // namespace
 
 YAML::Node YamlReader::parse(const std::string& text) const {
   try {
-    return YAML::Load(text);
+    // yaml-cpp's Load silently drops every document after the first.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      const YAML::Mark mark = documents[1].Mark();
+      throw InputError(file_, mark.is_null() ? 0 : mark.line + 1,
+                       mark.is_null() ? 0 : mark.column + 1,
+                       "a second YAML document (after '---'); expected one document per file");
+    }
+    return documents.empty() ? YAML::Node() : documents.front();
   } catch (const YAML::Exception& e) {
     throw InputError(file_, e.mark.is_null() ? 0 : e.mark.line + 1,
                      e.mark.is_null() ? 0 : e.mark.column + 1, "malformed YAML: " + e.msg);

@@ -32,6 +32,7 @@
 #include <ompl/util/Exception.h>
 
 #include "mamp/core/input_error.h"
+#include "mamp/planners/param_value_check.h"
 #include "mamp/planners/potential_field.h"
 
 namespace mamp::planners {
@@ -130,7 +131,7 @@ ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformation
     const std::string near = nearestName(spec.type, names());
     fail(spec.where, "unknown planner '" + spec.type + "'" +
                          (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                         " Valid planners: " + joined(names()));
+                         ". Valid planners: " + joined(names()));
   }
   ob::PlannerPtr planner = found->make(si);
   ob::ParamSet& params = planner->params();
@@ -141,8 +142,13 @@ ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformation
       const std::string near = nearestName(setting.key, valid);
       fail(setting.where, "planner " + found->name + " has no parameter '" + setting.key + "'" +
                               (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                              " Valid parameters: " + joined(valid));
+                              ". Valid parameters: " + joined(valid));
     }
+    const std::string range = params[setting.key].getRangeSuggestion();
+    if (const auto problem = paramValueProblem(range, setting.value))
+      fail(setting.where, "planner " + found->name + " parameter " + setting.key + " = '" +
+                              setting.value + "': " + *problem +
+                              (range.empty() ? "" : " (suggested range " + range + ")"));
     bool accepted = false;
     std::string why;
     try {
@@ -151,7 +157,6 @@ ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformation
       why = std::string(": ") + e.what();
     }
     if (!accepted) {
-      const std::string range = params[setting.key].getRangeSuggestion();
       fail(setting.where, "planner " + found->name + " refuses " + setting.key + " = '" +
                               setting.value + "'" + why +
                               (range.empty() ? "" : " (suggested range " + range + ")"));

@@ -1,5 +1,10 @@
 #include "mamp/planners/planning_config.h"
 
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "mamp/core/input_error.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/planners/planner_registry.h"
 
@@ -40,8 +45,14 @@ PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node,
       reader.fail(node, what + " must be a planner name or a mapping {type: NAME, <param>: value}");
     spec.type = reader.string(reader.require(node, "type", what), what + " type");
     spec.where = locationOf(reader, node["type"]);
+    std::set<std::string> seen;
     for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar())
+        reader.fail(entry.first, "a key in " + what + " must be a parameter name");
+      const std::string key = entry.first.Scalar();
+      if (!seen.insert(key).second)
+        reader.fail(entry.first,
+                    "duplicate key '" + key + "' in " + what + "; each key may appear only once");
       if (key == "type") continue;
       spec.params.push_back({key,
                              reader.scalarText(entry.second, what + " parameter '" + key + "'"),
@@ -51,9 +62,30 @@ PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node,
   return spec;
 }
 
-void validatePlanningConfig(const PlanningConfig& config) {
+void validatePlanningConfig(const PlanningConfig& config, const Aabb2& workspace) {
   validatePlannerSpec(config.objectPlanner);
   validatePlannerSpec(config.armPlanner);
+  const double side =
+      std::min(workspace.max.x() - workspace.min.x(), workspace.max.y() - workspace.min.y());
+  const auto fail = [&](const SourceLocation& where, const std::string& problem) {
+    throw InputError(where.file, where.line, where.column, problem);
+  };
+  const auto text = [](double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  };
+  if (config.collisionStep > 0.0 && (config.collisionStep < kMinStepFraction * side ||
+                                     config.collisionStep > kMaxStepFraction * side))
+    fail(config.collisionStepWhere,
+         "collision_step " + text(config.collisionStep) + " does not suit a workspace whose " +
+             "shorter side is " + text(side) + ": expected between " +
+             text(kMinStepFraction * side) + " and " + text(kMaxStepFraction * side));
+  if (config.clearance > kMaxStepFraction * side)
+    fail(config.clearanceWhere, "clearance " + text(config.clearance) +
+                                    " does not suit a workspace whose shorter side is " +
+                                    text(side) + ": expected at most " +
+                                    text(kMaxStepFraction * side));
 }
 
 void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, PlanningConfig& config,
@@ -70,10 +102,13 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
     config.timeLimit = reader.positiveNumber(n, "time_limit (seconds per query)");
   if (const auto n = node["seed"])
     config.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
-  if (const auto n = node["collision_step"])
+  if (const auto n = node["collision_step"]) {
     config.collisionStep = reader.positiveNumber(n, "collision_step");
+    config.collisionStepWhere = locationOf(reader, n);
+  }
   if (const auto n = node["clearance"]) {
     config.clearance = reader.number(n, "clearance");
+    config.clearanceWhere = locationOf(reader, n);
     if (config.clearance < 0.0) reader.fail(n, "clearance must be zero or positive");
   }
   if (const auto n = node["simplify"]) config.simplify = reader.boolean(n, "simplify");

@@ -14,6 +14,7 @@ namespace mamp {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 Scene koga() {
   return loadScene(test::sourcePath("scenes/koga1992.yaml"));
@@ -175,6 +176,22 @@ TEST(PreliminaryChecksTest, GoalTooCloseToTheOnlyArmThatCouldReachIt) {
   const CheckResult r = find(report, "box", "goal graspable");
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(r.detail, HasSubstr("no arm reaches"));
+}
+
+// Grasp points just inside the bare reach but within the arm planning stage's margin fail, and
+// the reason says it is the margin, not another arm.
+TEST(PreliminaryChecksTest, GoalWithinTheReachMarginIsNamedAsSuch) {
+  Scene scene = reachScene();
+  const Vec2 base = scene.arms[0].base;
+  scene.objects[0].goal = Pose2{base.x() + 4.98, base.y(), 0};  // reach 5, margin 0.05
+  const CheckReport bare = runPreliminaryChecks(SceneGeometry(scene, 0.0), 0.0);
+  EXPECT_TRUE(find(bare, "box", "goal graspable").passed);
+  const CheckReport report = runPreliminaryChecks(SceneGeometry(scene, 0.0), 0.05);
+  const CheckResult r = find(report, "box", "goal graspable");
+  EXPECT_FALSE(r.passed);
+  EXPECT_THAT(r.detail, HasSubstr("no arm reaches any of its grasp points"));
+  EXPECT_THAT(r.detail, HasSubstr("inside the reach"));
+  EXPECT_THAT(r.detail, Not(HasSubstr("collides")));
 }
 
 TEST(PreliminaryChecksTest, TwoArmObjectReachableByOnlyOneArm) {

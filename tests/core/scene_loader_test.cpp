@@ -688,5 +688,38 @@ TEST(SceneLoaderSuggestions, NearestNameSuggestsOnlyPlausibleTypos) {
   EXPECT_EQ(nearestName("velocity", keys), "");
 }
 
+TEST(SceneLoaderErrors, WorkspaceSidesOutsideTheSupportedRange) {
+  expectErrorAt(edit(kBase, "max: [10, 10]", "max: [1e200, 10]"), "{min: [0, 0]",
+                {"workspace sides", "between"});
+  expectErrorAt(edit(kBase, "max: [10, 10]", "max: [10, 1e-9]"), "{min: [0, 0]",
+                {"workspace sides", "between"});
+}
+
+TEST(SceneLoaderErrors, PolygonWithTooManyVertices) {
+  std::string circle = "[";
+  for (int i = 0; i < 1001; ++i) {
+    const double a = 2.0 * 3.14159265358979 * i / 1001;
+    circle += (i ? ", [" : "[") + std::to_string(4.5 + 0.4 * std::cos(a)) + ", " +
+              std::to_string(8.5 + 0.4 * std::sin(a)) + "]";
+  }
+  circle += "]";
+  expectErrorAt(edit(kBase, "[[4, 0], [5, 0], [5, 3], [4, 3]]", circle), "[[4.9",
+                {"1001 vertices", "at most 1000"});
+}
+
+TEST(SceneLoaderErrors, ASecondYamlDocumentIsRefused) {
+  expectErrorAt(kBase + "---\nname: other\n", "name: other", {"second YAML document"});
+}
+
+TEST(SceneLoaderErrors, NegativeNanIsNamedNonFinite) {
+  const InputError e = errorOf(edit(kBase, "link_width: 0.2", "link_width: -.nan"));
+  EXPECT_THAT(e.problem(), HasSubstr("finite")) << e.what();
+}
+
+TEST(SceneLoaderErrors, RepeatedGraspPoint) {
+  expectErrorAt(edit(kBase, "grasps: [[-0.75, 0], [0.75, 0]]", "grasps: [[0.75, 0], [0.75, 0]]"),
+                "[0.75, 0]]", {"grasp 1", "repeats grasp 0"});
+}
+
 }  // namespace
 }  // namespace mamp

@@ -24,7 +24,9 @@ TEST(PlannerRegistry, HoldsThePaperPlannerAndTheRequiredOmplPlanners) {
 TEST(PlannerRegistry, EveryPlannerSolvesAnEasyQueryOnTheSameSpaceInformation) {
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_1");
   for (const auto& entry : plannerEntries()) {
-    const PlannerSpec spec(entry.name);
+    PlannerSpec spec(entry.name);
+    // The query is a straight slide: make pf search its grid rather than connect directly.
+    if (entry.name == "pf") spec.params.push_back({"direct_connection", "0", {}});
     const QueryOutcome outcome =
         solvePathQuery(q.si, q.start->get(), q.goal->get(), spec, {10.0, false});
     ASSERT_TRUE(outcome.solved) << entry.name << ": " << describeOutcome(outcome);
@@ -32,6 +34,9 @@ TEST(PlannerRegistry, EveryPlannerSolvesAnEasyQueryOnTheSameSpaceInformation) {
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
       EXPECT_TRUE(q.si->checkMotion(path.getStates()[i], path.getStates()[i + 1])) << entry.name;
     EXPECT_EQ(q.si->distance(path.getStates().back(), q.goal->get()), 0.0) << entry.name;
+    if (entry.name == "pf") {
+      EXPECT_GT(outcome.expandedCells, 0u);
+    }
   }
 }
 

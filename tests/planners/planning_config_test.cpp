@@ -76,12 +76,50 @@ TEST(PlanningConfig, BadValuesAreErrorsAtTheirPlace) {
   EXPECT_THROW(read("object_planner: {range: 1}\n"), InputError);  // no type
   try {
     const auto config = read("object_planner: {type: RRTConnect, range: far}\n");
-    validatePlanningConfig(config);
+    validatePlanningConfig(config, Aabb2{{0, 0}, {20, 14}});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "config.yaml");
     EXPECT_EQ(e.line(), 1);
     EXPECT_NE(std::string(e.what()).find("range"), std::string::npos);
+  }
+}
+
+TEST(PlanningConfig, PlannerMappingsRejectDuplicateAndNonScalarKeys) {
+  try {
+    read("object_planner: {type: pf, theta_cells: 64, theta_cells: 8}\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("duplicate key 'theta_cells'"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(e.line(), 1);
+  }
+  EXPECT_THROW(read("object_planner: {type: pf, type: RRT}\n"), InputError);
+  try {
+    read("object_planner: {type: pf, [a]: 1}\n");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("must be a parameter name"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The step and clearance are lengths: they must suit the workspace they are used in.
+TEST(PlanningConfig, CollisionStepAndClearanceMustSuitTheWorkspace) {
+  const Aabb2 workspace{{0, 0}, {20, 14}};  // shorter side 14
+  EXPECT_NO_THROW(validatePlanningConfig(read("collision_step: 0.05\n"), workspace));
+  EXPECT_NO_THROW(validatePlanningConfig(read("collision_step: 3.5\nclearance: 3.5\n"), workspace));
+  for (const char* yaml : {"collision_step: 1e-9\n", "collision_step: 0.0013\n",
+                           "collision_step: 3.6\n", "collision_step: 1000\n", "clearance: 3.6\n"}) {
+    SCOPED_TRACE(yaml);
+    try {
+      validatePlanningConfig(read(yaml), workspace);
+      ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "config.yaml");
+      EXPECT_EQ(e.line(), 1);
+      EXPECT_NE(std::string(e.what()).find("shorter side is 14"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -68,6 +68,9 @@ TEST(PotentialField, EscapesABugTrap) {
     const PfRun run = runPf(q, 30.0, [&](PotentialField& pf) { pf.setArbitration(arbitration); });
     ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION) << arbitration;
     expectValidPath(q, *run.path);
+    // The straight motion is blocked: the grid search found the way out.
+    EXPECT_GT(run.planner->expandedCells(), 10u) << arbitration;
+    EXPECT_FALSE(q.si->checkMotion(q.start->get(), q.goal->get()));
   }
 }
 

@@ -30,6 +30,8 @@ std::array<Capsule, 2> linkCapsules(const Arm& arm, const ArmConfig& q);
 
 /// True when the wrist can be put on `point` (|l1 - l2| <= distance from base <= l1 + l2).
 bool canReach(const Arm& arm, const Vec2& point);
+/// True when `point` lies at least `margin` inside that annulus (the arm planning stage's rule).
+bool reachesWithMargin(const Arm& arm, const Vec2& point, double margin);
 
 /// Joint angles that put the wrist on `point` with wrist angle `wristAngle` on the given elbow
 /// branch (angles wrapped to [-pi, pi)), or nothing when the point is out of reach.

@@ -16,13 +16,15 @@
 namespace mamp::planners {
 
 struct PlanningConfig {
-  PlannerSpec objectPlanner;   // default: pf
-  PlannerSpec armPlanner;      // default: pf
-  double timeLimit = 10.0;     // seconds per path query
-  unsigned seed = 1;           // OMPL's random seed
-  double collisionStep = 0.0;  // 0: 1 % of the workspace's shorter side
-  double clearance = -1.0;     // < 0: half the collision step
-  bool simplify = true;        // shortcut paths after planning
+  PlannerSpec objectPlanner;          // default: pf
+  PlannerSpec armPlanner;             // default: pf
+  double timeLimit = 10.0;            // seconds per path query
+  unsigned seed = 1;                  // OMPL's random seed
+  double collisionStep = 0.0;         // 0: 1 % of the workspace's shorter side
+  double clearance = -1.0;            // < 0: half the collision step
+  SourceLocation collisionStepWhere;  // where they were set, for errors against the workspace
+  SourceLocation clearanceWhere;
+  bool simplify = true;  // shortcut paths after planning
 };
 
 /// The collision step and clearance in effect for a workspace.
@@ -38,8 +40,13 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
                         const std::vector<std::string>& laterKeys = {});
 
 /// Checks that both planners exist and accept their parameters (constructs them on a stand-in
-/// space, so call it after seeding OMPL's random numbers).
-void validatePlanningConfig(const PlanningConfig& config);
+/// space, so call it after seeding OMPL's random numbers), and that the collision step and the
+/// clearance suit the workspace: the step between kMinStepFraction and kMaxStepFraction of its
+/// shorter side, the clearance below kMaxStepFraction of it.
+void validatePlanningConfig(const PlanningConfig& config, const Aabb2& workspace);
+
+inline constexpr double kMinStepFraction = 1e-4;  // finer makes every motion check ~1e4 states
+inline constexpr double kMaxStepFraction = 0.25;  // coarser skips over whole obstacles
 
 /// Reads one planner: a name ("RRTConnect") or a mapping {type: RRTConnect, range: 0.5, ...}.
 PlannerSpec readPlannerSpec(const YamlReader& reader, const YAML::Node& node,
