@@ -3,7 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <regex>
+#include <set>
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -77,9 +80,14 @@ class BenchCommand : public Command {
     options.extraQueries = [this](const bench::Suite& s, const std::string& dir) {
       return omplappQueries(s, dir, output_);
     };
-    if (!shard_.empty())
-      std::tie(options.shardIndex, options.shardCount) = bench::parseShard(shard_);
-    fs::create_directories(output_);
+    if (shard_) std::tie(options.shardIndex, options.shardCount) = bench::parseShard(*shard_);
+    if (merge_ && shard_) throw InputError("--merge", 0, 0, "merges every shard: drop --shard");
+    std::error_code error;
+    fs::create_directories(output_, error);
+    if (error || !fs::is_directory(output_))
+      throw InputError("--output", 0, 0,
+                       "'" + output_ + "': cannot create the folder" +
+                           (error ? " (" + error.message() + ")" : ""));
     const std::string suffix = options.shardCount > 1
                                    ? "-" + std::to_string(options.shardIndex + 1) + "-of-" +
                                          std::to_string(options.shardCount)
@@ -98,13 +106,13 @@ class BenchCommand : public Command {
         writeJson(fs::path(output_) / ("results-part" + suffix + ".json"), bench::toJson(results));
       }
       if (options.shardCount == 1 || merge_) {
-        if (merge_) results = mergeOmplParts(output_);
+        if (merge_) results = mergeOmplParts(output_, suite.name);
         std::cout << bench::writeOmplReport(results, output_);
         if (bench::buildPlannerArenaDatabase(output_))
           std::cout << "\nPlanner Arena database: " << (fs::path(output_) / "benchmark.db").string()
                     << "\n";
       } else {
-        std::cout << "shard " << shard_ << " done: " << results.queries.size()
+        std::cout << "shard " << *shard_ << " done: " << results.queries.size()
                   << " queries; merge with `mamp bench " << suitePath_ << " -o " << output_
                   << " --merge`\n";
         return kSuccess;
@@ -130,29 +138,59 @@ class BenchCommand : public Command {
     }
   }
 
-  static std::vector<fs::path> parts(const std::string& dir, const std::string& prefix) {
+  // The shards' files, PREFIX-k-of-N.json, in k order; all N of one sharding or an error
+  // (a missing shard would silently shrink the report, a stale one double it).
+  std::vector<fs::path> parts(const std::string& dir, const std::string& prefix) const {
+    const std::regex name(prefix + "-([0-9]+)-of-([0-9]+)\\.json");
+    std::map<int, fs::path> byShard;
+    std::set<int> counts;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      std::smatch match;
+      const std::string file = entry.path().filename().string();
+      if (!std::regex_match(file, match, name)) continue;
+      byShard[std::stoi(match[1])] = entry.path();
+      counts.insert(std::stoi(match[2]));
+    }
+    const std::string where = "--merge in " + dir;
+    if (byShard.empty())
+      throw InputError(where, 0, 0,
+                       "no " + prefix +
+                           "-k-of-N.json shard results; run the shards first (--shard "
+                           "k/N with this -o)");
+    if (counts.size() > 1)
+      throw InputError(
+          where, 0, 0,
+          "shard results of different shardings (N = " + std::to_string(*counts.begin()) + " and " +
+              std::to_string(*counts.rbegin()) + "); keep one sharding per folder");
+    const int count = *counts.begin();
+    std::string missing;
+    for (int k = 1; k <= count; ++k)
+      if (!byShard.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+    if (!missing.empty())
+      throw InputError(where, 0, 0,
+                       "shards " + missing + " of " + std::to_string(count) +
+                           " have no results yet; run them (--shard k/" + std::to_string(count) +
+                           ") before merging");
     std::vector<fs::path> found;
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.path().filename().string().rfind(prefix, 0) == 0 &&
-          entry.path().extension() == ".json")
-        found.push_back(entry.path());
-    std::sort(found.begin(), found.end());
-    if (found.empty()) throw InputError(dir, 0, 0, "no " + prefix + "*.json results to merge");
+    for (const auto& [k, path] : byShard) found.push_back(path);
     return found;
   }
 
-  static nlohmann::json mergeParts(const std::string& dir, const std::string& prefix) {
+  nlohmann::json mergeParts(const std::string& dir, const std::string& prefix) const {
     nlohmann::json all = nlohmann::json::array();
     for (const auto& path : parts(dir, prefix))
       for (const auto& record : readJson(path)) all.push_back(record);
     return all;
   }
 
-  static bench::SuiteResults mergeOmplParts(const std::string& dir) {
+  bench::SuiteResults mergeOmplParts(const std::string& dir, const std::string& suiteName) const {
     bench::SuiteResults merged;
     bool first = true;
     for (const auto& path : parts(dir, "results-part")) {
       bench::SuiteResults part = bench::suiteResultsFromJson(readJson(path));
+      if (part.suite != suiteName)
+        throw InputError(path.string(), 0, 0,
+                         "results of suite '" + part.suite + "', not of '" + suiteName + "'");
       if (first) merged = part, merged.queries.clear(), merged.shard.clear();
       first = false;
       for (auto& q : part.queries) merged.queries.push_back(std::move(q));
@@ -168,7 +206,7 @@ class BenchCommand : public Command {
   std::string suitePath_;
   std::string output_;
   std::string omplapp_;
-  std::string shard_;
+  std::optional<std::string> shard_;
   std::optional<int> runs_;
   std::optional<double> timeLimit_;
   bool merge_ = false;

@@ -185,6 +185,36 @@ TEST(BenchCommand, ShardsSplitTheWorkAndMergeIntoOneReport) {
   EXPECT_EQ(readJson(fs::path(out) / "results.json")["queries"].size(), 2u);
   EXPECT_TRUE(fs::exists(fs::path(out) / "benchmark.db"));
   EXPECT_EQ(test::runMamp("bench " + suite + " -o " + out + " --shard 3/2").exitCode, 2);
+  EXPECT_EQ(test::runMamp("bench " + suite + " -o " + out + " --shard ''").exitCode, 2);
+}
+
+TEST(BenchCommand, MergingRefusesMissingOrMixedShards) {
+  const std::string out = test::temporaryDirectory() + "/partial";
+  const std::string suite = test::sourcePath("tests/data/bench/tiny_suite.yaml");
+  const auto run = [&](const std::string& options) {
+    return test::runMamp("bench " + suite + " -o " + out + " -q --no-plots --runs 1 " + options);
+  };
+  auto r = run("--merge");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("no results-part-k-of-N.json"), std::string::npos) << r.output;
+  ASSERT_EQ(run("--shard 1/3").exitCode, 0);
+  r = run("--merge");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("shards 2, 3 of 3 have no results yet"), std::string::npos) << r.output;
+  ASSERT_EQ(run("--shard 1/2").exitCode, 0);
+  r = run("--merge");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("different shardings"), std::string::npos) << r.output;
+  EXPECT_EQ(run("--merge --shard 1/2").exitCode, 2);
+}
+
+TEST(BenchCommand, AnOutputFolderThatCannotBeCreatedExitsTwo) {
+  const std::string file = test::temporaryDirectory() + "/a-file";
+  std::ofstream(file) << "not a folder";
+  const auto r = test::runMamp("bench " + test::sourcePath("tests/data/bench/tiny_suite.yaml") +
+                               " -o " + file + "/results -q");
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot create the folder"), std::string::npos) << r.output;
 }
 
 TEST(BenchCommand, PipelineSuiteWritesJsonAndCsvOfValidatedPlans) {
