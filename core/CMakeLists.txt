@@ -14,6 +14,7 @@ add_library(mamp_core
   src/polygon.cpp
   src/preliminary_checks.cpp
   src/occupancy_bitmap.cpp
+  src/output_file.cpp
   src/scene.cpp
   src/scene_geometry.cpp
   src/scene_loader.cpp

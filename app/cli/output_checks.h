@@ -7,8 +7,8 @@
 
 namespace mamp::cli {
 
-/// InputError at `option` when `path` is a directory, its folder does not exist or cannot be
-/// written, or (with `extensions` given, e.g. {".png", ".svg"}) it ends in none of them.
+/// InputError when (with `extensions` given, e.g. {".png", ".svg"}) `path` ends in none of them,
+/// at `option`; or when it cannot be written (mamp::checkWritableFile), naming the path.
 void checkOutputFile(const std::string& path, const std::string& option,
                      const std::vector<std::string>& extensions = {});
 

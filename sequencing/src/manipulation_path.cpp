@@ -16,6 +16,68 @@ double jointTravelTime(const ArmConfig& from, const ArmConfig& to, double maxJoi
   return largest / maxJointSpeed;
 }
 
+std::vector<ArmConfig> carryConfigsAt(const Scene& scene, const Motion& motion, std::size_t w,
+                                      double f) {
+  if (f <= 0.0) return motion.configs[w];
+  if (f >= 1.0) return motion.configs[w + 1];
+  std::vector<ArmConfig> configs;
+  const Pose2 pose = interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
+  for (std::size_t k = 0; k < motion.arms.size(); ++k) {
+    const auto q = holdConfiguration(scene, motion.object, pose, motion.grasp.holds[k]);
+    configs.push_back(q ? *q : interpolate(motion.configs[w][k], motion.configs[w + 1][k], f));
+  }
+  return configs;
+}
+
+namespace {
+
+/// Sub-intervals per carry interval at which the inverse-kinematics path is sampled for timing.
+constexpr int kCarrySamples = 8;
+
+/// A bound on how fast (radians per unit of the interpolation fraction) any joint of the carry
+/// turns between waypoints w and w + 1. The arms follow inverse kinematics of the interpolated
+/// object pose, not the joint chord, so a joint's rate varies along the interval and peaks above
+/// the chord's average. The path is sampled at kCarrySamples sub-intervals: the largest
+/// sub-chord rate, plus the largest change of rate between neighbouring sub-intervals (about
+/// twice what a rate can rise within one), bounds the peak.
+double carryRate(const Scene& scene, const Motion& motion, std::size_t w) {
+  std::vector<std::vector<ArmConfig>> q;
+  for (int i = 0; i <= kCarrySamples; ++i)
+    q.push_back(carryConfigsAt(scene, motion, w, static_cast<double>(i) / kCarrySamples));
+  double rate = 0.0;
+  for (std::size_t k = 0; k < motion.arms.size(); ++k) {
+    for (int j = 0; j < 3; ++j) {
+      double largest = 0.0, bend = 0.0, previous = 0.0;
+      for (int i = 0; i < kCarrySamples; ++i) {
+        const double d = angleDifference(q[i][k][j], q[i + 1][k][j]);
+        largest = std::max(largest, std::abs(d));
+        if (i > 0) bend = std::max(bend, std::abs(d - previous));
+        previous = d;
+      }
+      rate = std::max(rate, kCarrySamples * (largest + bend));
+    }
+  }
+  return rate;
+}
+
+}  // namespace
+
+void timeMotion(const Scene& scene, Motion& motion, double maxJointSpeed) {
+  if (motion.kind != Motion::Kind::Carry || motion.objectPoses.size() != motion.configs.size()) {
+    timeMotion(motion, maxJointSpeed);
+    return;
+  }
+  motion.times.assign(motion.configs.size(), 0.0);
+  for (std::size_t w = 1; w < motion.configs.size(); ++w) {
+    double step = 0.0;
+    for (std::size_t k = 0; k < motion.arms.size(); ++k)
+      step = std::max(
+          step, jointTravelTime(motion.configs[w - 1][k], motion.configs[w][k], maxJointSpeed));
+    step = std::max(step, carryRate(scene, motion, w - 1) / maxJointSpeed);
+    motion.times[w] = motion.times[w - 1] + step;
+  }
+}
+
 void timeMotion(Motion& motion, double maxJointSpeed) {
   motion.times.assign(motion.configs.size(), 0.0);
   for (std::size_t w = 1; w < motion.configs.size(); ++w) {

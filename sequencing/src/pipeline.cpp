@@ -139,6 +139,7 @@ PipelineResult ManipulationPipeline::run() {
   plan.scene = scene.name;
   plan.sequence = *sequence;
   plan.maxStep = maxStep;
+  plan.maxJointSpeed = config_.maxJointSpeed;
   plan.frames = sampleFrames(scene, schedule, maxStep);
   plan.events = schedule.planEvents();
   plan.makespan = plan.frames.back().t;
@@ -147,6 +148,8 @@ PipelineResult ManipulationPipeline::run() {
 
   times_.total = secondsSince(start);
   result.times = times_;
+  // Only what the same scene, configuration and seed repeat: wall-clock times stay out of the
+  // plan file (they are in result.times), so that repeated runs write byte-identical files.
   const auto& stats = result.sequencing;
   plan.stats = {{"sequences_considered", stats.sequencesConsidered},
                 {"object_queries", stats.objectQueries},
@@ -155,13 +158,6 @@ PipelineResult ManipulationPipeline::run() {
                 {"sequential_makespan", result.sequentialMakespan},
                 {"makespan_ratio",
                  result.sequentialMakespan > 0 ? result.makespan / result.sequentialMakespan : 1.0},
-                {"seconds",
-                 {{"preliminary_checks", times_.preliminaryChecks},
-                  {"sequencing", times_.sequencing},
-                  {"arm_planning", times_.armPlanning},
-                  {"parallelization", times_.parallelization},
-                  {"frames", times_.frames},
-                  {"total", times_.total}}},
                 {"object_planner", config_.planning.objectPlanner.describe()},
                 {"arm_planner", config_.planning.armPlanner.describe()},
                 {"seed", config_.planning.seed}};

@@ -43,16 +43,21 @@ class PathTracker {
     state_->source = std::move(source);
   }
 
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
     auto& stack = state_->stack;
     switch (event) {
       case json::parse_event_t::object_start:
-        enterValue();
-        stack.push_back({true, 0, {}, {}});
-        break;
       case json::parse_event_t::array_start:
         enterValue();
-        stack.push_back({false, 0, {}, {}});
+        // `depth` counts the arrays and objects around this one; the plan object is at depth 0.
+        if (depth >= kMaxPlanNesting) {
+          const std::string at = path(false);
+          throw InputError(state_->source, 0, 0,
+                           (at.empty() ? "" : at + ": ") + "JSON nested deeper than " +
+                               std::to_string(kMaxPlanNesting) +
+                               " levels of arrays and objects (the limit of a plan file)");
+        }
+        stack.push_back({event == json::parse_event_t::object_start, 0, {}, {}});
         break;
       case json::parse_event_t::object_end:
       case json::parse_event_t::array_end:
@@ -145,6 +150,8 @@ class PlanParser {
   Plan parse(const std::string& text) {
     json root;
     const PathTracker tracker(source_);
+    // nlohmann parses without recursion, but copying, comparing and dumping a value recurse, and
+    // a document nested 100,000 deep overflows the stack: the tracker stops at kMaxPlanNesting.
     try {
       root = json::parse(text, tracker);
     } catch (const json::parse_error& e) {
@@ -168,9 +175,9 @@ class PlanParser {
       fail("", std::string("missing key 'format' (expected \"") + kPlanFormat + "\")");
     if (!format->is_string() || format->get<std::string>() != kPlanFormat)
       fail("format", "unsupported format " + format->dump() + "; expected \"" + kPlanFormat + "\"");
-    expectKeys(
-        root, "", "the plan",
-        {"format", "scene", "sequence", "makespan", "max_step", "events", "frames", "stats"});
+    expectKeys(root, "", "the plan",
+               {"format", "scene", "sequence", "makespan", "max_step", "max_joint_speed", "events",
+                "frames", "stats"});
 
     Plan plan;
     plan.scene = string(require(root, "scene", ""), "scene");
@@ -189,6 +196,11 @@ class PlanParser {
       fail("makespan", "must not be negative, got " + format17(plan.makespan));
     plan.maxStep = number(require(root, "max_step", ""), "max_step");
     if (plan.maxStep <= 0.0) fail("max_step", "must be positive, got " + format17(plan.maxStep));
+    if (const auto speed = root.find("max_joint_speed"); speed != root.end()) {
+      plan.maxJointSpeed = number(*speed, "max_joint_speed");
+      if (plan.maxJointSpeed <= 0.0)
+        fail("max_joint_speed", "must be positive, got " + format17(plan.maxJointSpeed));
+    }
 
     if (const auto events = root.find("events"); events != root.end()) {
       expectArray(*events, "events", "an array of events");
@@ -206,7 +218,7 @@ class PlanParser {
     if (const auto stats = root.find("stats"); stats != root.end()) {
       if (!stats->is_object())
         fail("stats", "expected an object, got " + std::string(stats->type_name()));
-      plan.stats = *stats;
+      plan.stats = std::move(*stats);
     }
     return plan;
   }
@@ -418,6 +430,10 @@ class PlanWriter {
     number(plan_.makespan, "makespan");
     out_ += ",\n  \"max_step\": ";
     number(plan_.maxStep, "max_step");
+    if (plan_.maxJointSpeed > 0.0 || !std::isfinite(plan_.maxJointSpeed)) {
+      out_ += ",\n  \"max_joint_speed\": ";
+      number(plan_.maxJointSpeed, "max_joint_speed");
+    }
     out_ += ",\n  \"events\": [";
     for (std::size_t i = 0; i < plan_.events.size(); ++i) {
       out_ += i ? ",\n    " : "\n    ";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 #include <utility>
@@ -31,6 +32,7 @@ constexpr const char* kKindNames[kViolationKindCount] = {"malformed plan",
                                                          "too few holders",
                                                          "hold conflict",
                                                          "frame density",
+                                                         "joint speed",
                                                          "missing event"};
 
 static_assert(static_cast<std::size_t>(ViolationKind::MissingEvent) + 1 == kViolationKindCount);
@@ -130,6 +132,13 @@ class Validator {
       obstacleBoxes_.push_back(boundingBox(obstacle.polygon));
     for (const auto& object : scene.objects)
       objectRadii_.push_back(boundingRadius(object.polygon, Vec2::Zero()));
+    // Between frames, states are checked at a resolution of the validator's own: never coarser
+    // than the scene's default step (1 % of the workspace's shorter side), whatever max_step the
+    // plan declares, so a sparse plan cannot hide a collision behind a large max_step.
+    const double shorter = std::min(scene.workspace.width(), scene.workspace.height());
+    sampleStep_ = plan.maxStep;
+    if (std::isfinite(shorter) && shorter > 0.0)
+      sampleStep_ = std::min(sampleStep_, kDefaultStepFraction * shorter);
   }
 
   ValidationReport run() {
@@ -210,6 +219,11 @@ class Validator {
       add(ViolationKind::MalformedPlan, 0.0, -1, -1, {},
           [&] { return "max_step must be a positive number, got " + num(plan_.maxStep); });
     }
+    if (!std::isfinite(plan_.maxJointSpeed) || plan_.maxJointSpeed < 0.0)
+      add(ViolationKind::MalformedPlan, 0.0, -1, -1, {}, [&] {
+        return "max_joint_speed must be a positive number (or 0: not given), got " +
+               num(plan_.maxJointSpeed);
+      });
     if (!std::isfinite(plan_.makespan))
       add(ViolationKind::MalformedPlan, 0.0, -1, -1, {}, [&] { return "makespan is not finite"; });
     eventUsable_.assign(plan_.events.size(), true);
@@ -599,11 +613,41 @@ class Validator {
       }
     }
 
+    if (plan_.maxJointSpeed > 0.0) checkJointSpeed(k);
+
     // Every change of what an arm holds comes with an event naming the arm.
     for (std::size_t a = 0; a < scene_.arms.size(); ++a)
       checkHoldChange(static_cast<int>(a), f0.holding[a], f1.holding[a], k, f0.t, f1.t);
 
     checkBetween(k);
+  }
+
+  /// No joint turns faster than the plan's max_joint_speed between frames k and k + 1 (arms move
+  /// by joint interpolation there, so the chord is the speed). The allowance covers rounding:
+  /// relative speedSlack, plus a few ulps of the frame times (frames may be 1e-9 s apart).
+  void checkJointSpeed(int k) {
+    const PlanFrame& f0 = plan_.frames[k];
+    const PlanFrame& f1 = plan_.frames[k + 1];
+    const double dt = f1.t - f0.t;
+    if (!(dt > 0.0)) return;  // reported as frame timing
+    const double v = plan_.maxJointSpeed;
+    const double eps = std::numeric_limits<double>::epsilon();
+    const double timeRounding = 16.0 * eps * std::max({1.0, std::abs(f0.t), std::abs(f1.t)});
+    const double limit = v * (dt + timeRounding) * (1.0 + options_.speedSlack) + 16.0 * eps;
+    for (std::size_t a = 0; a < scene_.arms.size(); ++a) {
+      for (int j = 0; j < 3; ++j) {
+        const double turn = std::abs(angleDifference(f0.arms[a][j], f1.arms[a][j]));
+        if (turn <= limit) continue;
+        add(ViolationKind::JointSpeed, f0.t, k, 2L * k + 1, {armName(static_cast<int>(a))}, [&] {
+          std::ostringstream speed;
+          speed << std::setprecision(10) << turn / dt;
+          return "joint " + std::to_string(j + 1) + " turns at " + speed.str() +
+                 " rad/s between frames " + std::to_string(k) + " and " + std::to_string(k + 1) +
+                 " (max_joint_speed " + num(v) + ")";
+        });
+        break;  // one report per arm and interval
+      }
+    }
   }
 
   /// Holds in the first frame are changes from holding nothing before the plan starts.
@@ -653,7 +697,8 @@ class Validator {
   }
 
   /// The interpolated states strictly between frames k and k + 1, at sub-steps small enough that
-  /// nothing moves more than substepFraction * max_step from one checked state to the next.
+  /// nothing moves more than substepFraction * min(max_step, the scene's default step) from one
+  /// checked state to the next, however far things move between the two frames.
   void checkBetween(int k) {
     if (!densityUsable_) return;
     const PlanFrame& f0 = plan_.frames[k];
@@ -678,7 +723,7 @@ class Validator {
                                objectRadii_[o] * std::abs(angleDifference(p0.theta, p1.theta)));
     }
     if (!any) return;
-    const double resolution = options_.substepFraction * plan_.maxStep;
+    const double resolution = options_.substepFraction * sampleStep_;
     const double wanted = std::ceil(travel / resolution);
     const int n =
         static_cast<int>(std::clamp(wanted, 1.0, static_cast<double>(options_.maxSubsteps)));
@@ -707,9 +752,12 @@ class Validator {
     }
   }
 
+  static constexpr double kDefaultStepFraction = 0.01;  // of the workspace's shorter side
+
   const Scene& scene_;
   const Plan& plan_;
   const ValidationOptions& options_;
+  double sampleStep_ = 0.0;  // between frames: checked states at most substepFraction * this apart
   double positionTolerance_ = 0.0;
   double timeTolerance_ = 0.0;
   bool densityUsable_ = true;

@@ -24,21 +24,6 @@ std::pair<std::size_t, double> locate(const Motion& motion, double tau) {
   return {w, span > 0.0 ? (tau - times[w]) / span : 1.0};
 }
 
-/// The arm configurations of a carry motion at local time `tau`: inverse kinematics at the
-/// interpolated object pose, so that every holder's wrist stays exactly on its grasp point.
-std::vector<ArmConfig> carryConfigs(const Scene& scene, const Motion& motion, std::size_t w,
-                                    double f) {
-  std::vector<ArmConfig> configs;
-  if (f <= 0.0) return motion.configs[w];
-  if (f >= 1.0) return motion.configs[w + 1];
-  const Pose2 pose = interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
-  for (std::size_t k = 0; k < motion.arms.size(); ++k) {
-    const auto q = holdConfiguration(scene, motion.object, pose, motion.grasp.holds[k]);
-    configs.push_back(q ? *q : interpolate(motion.configs[w][k], motion.configs[w + 1][k], f));
-  }
-  return configs;
-}
-
 }  // namespace
 
 void Schedule::appendSequentially(const ObjectTransfer& transfer) {
@@ -122,7 +107,7 @@ ArmConfig ScheduleTimeline::armAt(int arm, double t) const {
       std::find(motion.arms.begin(), motion.arms.end(), arm) - motion.arms.begin());
   const auto [w, f] = locate(motion, t - latest->start);
   if (motion.configs.size() < 2) return motion.configs.back()[k];
-  if (motion.kind == Motion::Kind::Carry) return carryConfigs(*scene_, motion, w, f)[k];
+  if (motion.kind == Motion::Kind::Carry) return carryConfigsAt(*scene_, motion, w, f)[k];
   return interpolate(motion.configs[w][k], motion.configs[w + 1][k], f);
 }
 

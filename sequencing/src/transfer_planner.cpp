@@ -260,7 +260,7 @@ class TransferPlanner::Builder {
     for (const auto* state : outcome.path->getStates())
       motion.configs.push_back({armConfigOf(state)});
     motion.configs.back() = {target};  // exact, not re-wrapped
-    timeMotion(motion, owner_.config_.maxJointSpeed);
+    timeMotion(scene_, motion, owner_.config_.maxJointSpeed);
     items().push_back({motion, std::nullopt});
     current_[arm] = target;
     return true;
@@ -312,7 +312,7 @@ class TransferPlanner::Builder {
       if (armsDisplacement(scene_, motion.grasp, motion.configs[w - 1], motion.configs[w]) >
           owner_.step_ * (1 + 1e-9))
         return fail("internal: discontinuous carrying motion for " + name());
-    timeMotion(motion, owner_.config_.maxJointSpeed);
+    timeMotion(scene_, motion, owner_.config_.maxJointSpeed);
     items().push_back({motion, std::nullopt});
     for (std::size_t k = 0; k < motion.arms.size(); ++k)
       current_[motion.arms[k]] = motion.finalConfig(k);

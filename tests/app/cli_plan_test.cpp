@@ -16,11 +16,15 @@ std::string scene(const std::string& name) {
   return sourcePath("scenes/" + name);
 }
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();
-  return nlohmann::json::parse(text.str());
+  return text.str();
+}
+
+nlohmann::json readJson(const std::string& path) {
+  return nlohmann::json::parse(readText(path));
 }
 
 TEST(CliPlan, WritesAPlanThatValidates) {
@@ -84,10 +88,35 @@ TEST(CliPlan, RepeatsExactlyForTheSameSeedInSeparateProcesses) {
       "plan " + scene("koga1992.yaml") + " --config " + sourcePath("configs/rrtconnect.yaml");
   ASSERT_EQ(runMamp(args + " --seed 7 -o " + dir + "/a.json").exitCode, 0);
   ASSERT_EQ(runMamp(args + " --seed 7 -o " + dir + "/b.json").exitCode, 0);
-  auto a = readJson(dir + "/a.json"), b = readJson(dir + "/b.json");
-  EXPECT_EQ(a["frames"], b["frames"]);
-  EXPECT_EQ(a["events"], b["events"]);
-  EXPECT_EQ(a["sequence"], b["sequence"]);
+  // The files are identical byte for byte (stats included), and valid.
+  const std::string a = readText(dir + "/a.json"), b = readText(dir + "/b.json");
+  ASSERT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == b) << "the two plan files differ";
+  for (const char* file : {"/a.json", "/b.json"}) {
+    const auto validated = runMamp("validate " + scene("koga1992.yaml") + " " + dir + file);
+    EXPECT_EQ(validated.exitCode, 0) << validated.output;
+    EXPECT_NE(validated.output.find("): no violations"), std::string::npos) << validated.output;
+  }
+  EXPECT_EQ(readJson(dir + "/a.json")["stats"]["seed"], 7);
+}
+
+TEST(CliPlan, WritesTheMaxJointSpeedItPlannedWith) {
+  const std::string dir = temporaryDirectory();
+  { std::ofstream(dir + "/slow.yaml") << "max_joint_speed: 0.5\n"; }
+  const auto planned = runMamp("plan " + scene("parallel_arms.yaml") + " --config " + dir +
+                               "/slow.yaml -o " + dir + "/p.json");
+  ASSERT_EQ(planned.exitCode, 0) << planned.output;
+  EXPECT_EQ(readJson(dir + "/p.json")["max_joint_speed"], 0.5);
+  const auto validated = runMamp("validate " + scene("parallel_arms.yaml") + " " + dir + "/p.json");
+  EXPECT_EQ(validated.exitCode, 0) << validated.output;
+  // Claiming a lower speed than the plan was timed for makes it invalid.
+  auto plan = readJson(dir + "/p.json");
+  plan["max_joint_speed"] = 0.4;
+  { std::ofstream(dir + "/fast.json") << plan.dump(); }
+  const auto tooFast =
+      runMamp("validate " + scene("parallel_arms.yaml") + " " + dir + "/fast.json");
+  EXPECT_EQ(tooFast.exitCode, 4) << tooFast.output;
+  EXPECT_NE(tooFast.output.find("joint speed"), std::string::npos) << tooFast.output;
 }
 
 }  // namespace

@@ -2,10 +2,13 @@
 // an invalid one (printing each violation and a summary), 2 for bad input. The plans are stored
 // under tests/data/plans (tests/sequencing/plan_validator_test.cpp checks their verdicts and can
 // regenerate them).
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/test_paths.h"
 
@@ -83,6 +86,43 @@ TEST(CliValidate, MaxViolationsLimitsThePrintedLines) {
   EXPECT_EQ(r.exitCode, kInvalidPlan) << r.output;
   EXPECT_THAT(r.output, HasSubstr("... and 1 more (see --max-violations)"));
   EXPECT_THAT(r.output, HasSubstr("2 violations: "));
+}
+
+TEST(CliValidate, ASparsePlanCannotHideCollisionsBehindAHugeMaxStep) {
+  // The review's case: koga1992's valid plan cut down to the 22 frames around its hold changes
+  // (so no object moves while its holders change), declaring "max_step": 1000. Between the frames
+  // the objects pass through the corridor walls; the validator samples between frames at the
+  // scene's default step whatever max_step says.
+  const std::string dir = test::temporaryDirectory();
+  const std::string scene = sourcePath("scenes/koga1992.yaml");
+  const CommandResult planned = runMamp("plan " + quoted(scene) + " -o " + quoted(dir + "/p.json"));
+  ASSERT_EQ(planned.exitCode, kSuccess) << planned.output;
+  ASSERT_EQ(validate(scene, dir + "/p.json").exitCode, kSuccess);
+  std::ifstream in(dir + "/p.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json plan = nlohmann::json::parse(text.str());
+  const nlohmann::json frames = plan["frames"];
+  nlohmann::json kept = nlohmann::json::array();
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const bool change = (k > 0 && frames[k]["holding"] != frames[k - 1]["holding"]) ||
+                        (k + 1 < frames.size() && frames[k]["holding"] != frames[k + 1]["holding"]);
+    if (k == 0 || k + 1 == frames.size() || change) kept.push_back(frames[k]);
+  }
+  ASSERT_EQ(kept.size(), 22u);
+  plan["frames"] = kept;
+  plan["max_step"] = 1000;
+  { std::ofstream(dir + "/sparse.json") << plan.dump(); }
+
+  const CommandResult r = validate(scene, dir + "/sparse.json");
+  EXPECT_EQ(r.exitCode, kInvalidPlan) << r.output;
+  EXPECT_THAT(r.output, MatchesRegex("(.|\n)*object-obstacle collision  OBJ_[0-9] / "
+                                     "corridor_[a-z]+: the object touches or overlaps the "
+                                     "obstacle between frames [0-9]+ and [0-9]+(.|\n)*"));
+  // Collisions only: the density claim holds, and no object moves while its holders change.
+  EXPECT_THAT(r.output, MatchesRegex("(.|\n)*: NOT valid \\(22 frames, [0-9]+ states checked\\): "
+                                     "[0-9]+ violations: [0-9]+ object-obstacle collision"
+                                     "(, [0-9]+ (object-object|arm-arm) collision)*\n"));
 }
 
 TEST(CliValidate, MalformedJsonExitsTwoWithPosition) {

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "mamp/core/scene_loader.h"
 #include "mamp/planners/planner_registry.h"
+#include "mamp/sequencing/plan_io.h"
 #include "mamp/sequencing/plan_validator.h"
 #include "support/test_paths.h"
 
@@ -46,16 +48,34 @@ std::vector<int> indices(const Scene& scene, const std::vector<std::string>& nam
   return out;
 }
 
-/// The plan exists and the validator accepts it.
-void expectValidPlan(const Planned& p) {
+/// The fastest any joint turns between consecutive frames (rad/s).
+double largestJointSpeed(const Plan& plan) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k + 1 < plan.frames.size(); ++k)
+    for (std::size_t a = 0; a < plan.frames[k].arms.size(); ++a)
+      for (int j = 0; j < 3; ++j)
+        largest = std::max(largest, std::abs(angleDifference(plan.frames[k].arms[a][j],
+                                                             plan.frames[k + 1].arms[a][j])) /
+                                        (plan.frames[k + 1].t - plan.frames[k].t));
+  return largest;
+}
+
+/// The plan exists, the validator accepts it (it checks max_joint_speed too), and no joint turns
+/// faster than max_joint_speed between frames.
+void expectValidPlan(const Planned& p, double maxJointSpeed = PipelineConfig().maxJointSpeed) {
   ASSERT_EQ(p.result.outcome, PipelineResult::Outcome::Planned);
   ASSERT_TRUE(p.result.plan.has_value());
-  const ValidationReport report = validatePlan(p.geometry->scene(), *p.result.plan);
+  const Plan& plan = *p.result.plan;
+  const ValidationReport report = validatePlan(p.geometry->scene(), plan);
   EXPECT_TRUE(report.valid()) << report.summary() << "\n"
                               << (report.violations.empty()
                                       ? ""
                                       : formatViolation(report.violations.front()));
-  EXPECT_GT(p.result.plan->frames.size(), 10u);
+  EXPECT_GT(plan.frames.size(), 10u);
+  EXPECT_EQ(plan.maxJointSpeed, maxJointSpeed);
+  const double fastest = largestJointSpeed(plan);
+  EXPECT_LE(fastest, maxJointSpeed * (1 + 1e-9)) << "max joint speed " << fastest;
+  EXPECT_GT(fastest, 0.9 * maxJointSpeed);  // and the arms do move at about the limit
 }
 
 bool hasEvent(const Scene& scene, const Plan& plan, EventType type, const std::string& object,
@@ -136,6 +156,11 @@ TEST_F(Koga1992, ReportsQueryCountsWithinTheMemoBound) {
   EXPECT_DOUBLE_EQ(pf_->result.plan->makespan, pf_->result.plan->frames.back().t);
 }
 
+TEST_F(Koga1992, KeepsMaxJointSpeedInTheParallelPlan) {
+  ASSERT_TRUE(pf_->result.parallelization.has_value());
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(*pf_));
+}
+
 TEST(Koga1992WithRrtConnect, StillFindsAValidPlan) {
   const Planned p = plan("koga1992.yaml", configFor("RRTConnect"));
   ASSERT_NO_FATAL_FAILURE(expectValidPlan(p));
@@ -156,6 +181,7 @@ class BundledScene : public ::testing::TestWithParam<SceneCase> {};
 TEST_P(BundledScene, PlansAndValidates) {
   const Planned p = plan(GetParam().scene, configFor(GetParam().planner));
   ASSERT_NO_FATAL_FAILURE(expectValidPlan(p));
+  ASSERT_TRUE(p.result.parallelization.has_value());  // expectValidPlan bounds the joint speed
   const Scene& scene = p.geometry->scene();
   const Plan& result = *p.result.plan;
   if (GetParam().scene == "handoff.yaml") {
@@ -205,20 +231,28 @@ TEST(NoSolutionScene, ReportsWhyNoPlanExists) {
 TEST(Determinism, SameSceneAndConfigGiveTheSamePlan) {
   const Planned a = plan("handoff.yaml", configFor("pf"));
   const Planned b = plan("handoff.yaml", configFor("pf"));
-  ASSERT_EQ(a.result.outcome, PipelineResult::Outcome::Planned);
-  ASSERT_EQ(b.result.outcome, PipelineResult::Outcome::Planned);
-  const Plan& pa = *a.result.plan;
-  const Plan& pb = *b.result.plan;
-  ASSERT_EQ(pa.frames.size(), pb.frames.size());
-  for (std::size_t i = 0; i < pa.frames.size(); ++i) {
-    ASSERT_EQ(pa.frames[i].t, pb.frames[i].t) << i;
-    ASSERT_EQ(pa.frames[i].arms, pb.frames[i].arms) << i;
-    for (std::size_t o = 0; o < pa.frames[i].objects.size(); ++o) {
-      ASSERT_EQ(pa.frames[i].objects[o].x, pb.frames[i].objects[o].x);
-      ASSERT_EQ(pa.frames[i].objects[o].theta, pb.frames[i].objects[o].theta);
-    }
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(a));
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(b));
+  // The whole file, stats included, byte for byte: no wall-clock time in it.
+  const Scene& scene = a.geometry->scene();
+  const std::string textA = planToJson(*a.result.plan, scene);
+  const std::string textB = planToJson(*b.result.plan, scene);
+  EXPECT_EQ(textA, textB);
+  EXPECT_EQ(textA.find("\"seconds\""), std::string::npos);
+  EXPECT_GT(a.result.times.total, 0.0);  // the times are still measured, outside the plan
+}
+
+TEST(JointSpeed, ParallelPlansKeepAnyMaxJointSpeed) {
+  // Every carry is timed by the peak joint rate along its inverse-kinematics path, whatever the
+  // speed; parallel_arms overshot the most (1.0105 rad/s against 1.0) when carries were timed by
+  // their joint chords.
+  for (const double speed : {0.5, 2.0}) {
+    PipelineConfig config = configFor("pf");
+    config.maxJointSpeed = speed;
+    const Planned p = plan("parallel_arms.yaml", config);
+    ASSERT_NO_FATAL_FAILURE(expectValidPlan(p, speed)) << speed;
+    ASSERT_TRUE(p.result.parallelization.has_value());
   }
-  EXPECT_EQ(pa.events.size(), pb.events.size());
 }
 
 }  // namespace

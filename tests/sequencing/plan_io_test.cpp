@@ -7,13 +7,18 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "mamp/core/input_error.h"
 #include "mamp/core/scene_loader.h"
+#include "mamp/sequencing/plan_validator.h"
 #include "sequencing/plan_builder.h"
 
 namespace mamp {
@@ -21,10 +26,12 @@ namespace {
 
 using nlohmann::json;
 using sequencing::EventType;
+using sequencing::kMaxPlanNesting;
 using sequencing::parsePlan;
 using sequencing::Plan;
 using sequencing::planToJson;
 using sequencing::readPlan;
+using sequencing::validatePlan;
 using sequencing::writePlan;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
@@ -54,6 +61,7 @@ void expectSamePlans(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.sequence, b.sequence);
   EXPECT_EQ(a.makespan, b.makespan);
   EXPECT_EQ(a.maxStep, b.maxStep);
+  EXPECT_EQ(a.maxJointSpeed, b.maxJointSpeed);
   EXPECT_EQ(a.stats, b.stats);
   ASSERT_EQ(a.events.size(), b.events.size());
   for (std::size_t i = 0; i < a.events.size(); ++i) {
@@ -91,7 +99,8 @@ class PlanIoTest : public ::testing::Test {
 };
 
 TEST_F(PlanIoTest, WriteThenReadGivesTheSamePlan) {
-  const Plan plan = samplePlan(scene_);
+  Plan plan = samplePlan(scene_);
+  plan.maxJointSpeed = 2.5;
   const std::string path = test::temporaryDirectory() + "/plan.json";
   writePlan(plan, scene_, path);
   const Plan back = readPlan(path, scene_);
@@ -103,7 +112,26 @@ TEST_F(PlanIoTest, WriteThenReadGivesTheSamePlan) {
 TEST_F(PlanIoTest, TwoArmPlanRoundTrips) {
   const Scene scene = test::loadTestScene("plan_two_arms.yaml");
   const Plan plan = test::twoArmPlan(scene, 0.2);
-  expectSamePlans(plan, parsePlan(planToJson(plan, scene), "mem", scene));
+  const Plan back = parsePlan(planToJson(plan, scene), "mem", scene);
+  expectSamePlans(plan, back);
+  const auto report = validatePlan(scene, back);
+  EXPECT_TRUE(report.valid()) << report.summary();
+}
+
+TEST_F(PlanIoTest, MaxJointSpeedIsWrittenWhenGivenAndOptionalWhenRead) {
+  Plan plan = test::oneArmPlan(scene_, 0.1);
+  ASSERT_EQ(plan.maxJointSpeed, 0.0);  // not given: not written
+  EXPECT_EQ(planToJson(plan, scene_).find("max_joint_speed"), std::string::npos);
+  // Files written before the field existed read as "not given".
+  EXPECT_EQ(parsePlan(planToJson(plan, scene_), "old.json", scene_).maxJointSpeed, 0.0);
+  plan.maxJointSpeed = 12.5;  // the builder's arms are fast
+  const std::string text = planToJson(plan, scene_);
+  EXPECT_NE(text.find("\"max_step\": 0.1,\n  \"max_joint_speed\": 12.5,\n"), std::string::npos)
+      << text.substr(0, 200);
+  const Plan back = parsePlan(text, "mem", scene_);
+  expectSamePlans(plan, back);
+  const auto report = validatePlan(scene_, back);
+  EXPECT_TRUE(report.valid()) << report.summary();
 }
 
 TEST_F(PlanIoTest, WritesTheBindingLayout) {
@@ -153,6 +181,7 @@ TEST_F(PlanIoTest, ReadsTheFormatExampleForKoga1992) {
   "sequence": ["OBJ_3", "OBJ_1", "OBJ_2"],
   "makespan": 93.5,
   "max_step": 0.14,
+  "max_joint_speed": 1.0,
   "events": [{"t": 20.1, "type": "handoff", "object": "OBJ_3", "from": ["ARM_1"], "to": ["ARM_2"]}],
   "frames": [
     {"t": 0.0,
@@ -166,6 +195,7 @@ TEST_F(PlanIoTest, ReadsTheFormatExampleForKoga1992) {
   EXPECT_EQ(plan.sequence, (std::vector<int>{2, 0, 1}));
   EXPECT_EQ(plan.makespan, 93.5);
   EXPECT_EQ(plan.maxStep, 0.14);
+  EXPECT_EQ(plan.maxJointSpeed, 1.0);
   ASSERT_EQ(plan.events.size(), 1u);
   EXPECT_EQ(plan.events[0].type, EventType::Handoff);
   EXPECT_EQ(plan.events[0].object, 2);
@@ -290,6 +320,10 @@ const BadCase kBadCases[] = {
    "makespan: expected a number, got string"},
   {"MaxStepNotPositive", [](json& j) { j["max_step"] = 0.0; },
    "max_step: must be positive, got 0.0"},
+  {"MaxJointSpeedNotPositive", [](json& j) { j["max_joint_speed"] = -1.0; },
+   "max_joint_speed: must be positive, got -1.0"},
+  {"MaxJointSpeedNotANumber", [](json& j) { j["max_joint_speed"] = "fast"; },
+   "max_joint_speed: expected a number, got string"},
   {"NegativeMakespan", [](json& j) { j["makespan"] = -1.0; },
    "makespan: must not be negative"},
   {"StatsNotAnObject", [](json& j) { j["stats"] = json::array(); },
@@ -404,6 +438,66 @@ TEST_F(PlanIoTest, DuplicateKeysAreRejectedWithTheirPath) {
               StartsWith("bad.json: error: frames[0].arms.arm: duplicate key 'arm'"));
   EXPECT_THAT(errorOf(R"({"format": "mamp-plan/1", "format": "mamp-plan/1"})", scene_),
               StartsWith("bad.json: error: format: duplicate key 'format'"));
+}
+
+/// `levels` objects nested as {"a": {"a": ... 1 ...}}, or arrays [[... 1 ...]].
+std::string nested(int levels, bool arrays) {
+  std::string text;
+  text.reserve(static_cast<std::size_t>(levels) * 6 + 1);
+  for (int i = 0; i < levels; ++i) text += arrays ? "[" : "{\"a\": ";
+  text += "1";
+  for (int i = 0; i < levels; ++i) text += arrays ? "]" : "}";
+  return text;
+}
+
+/// The one-arm plan's text with `stats` (the outermost of `stats` is the stats object).
+std::string withStats(const Scene& scene, const std::string& stats) {
+  json j = json::parse(planToJson(test::oneArmPlan(scene, 0.1), scene));
+  j.erase("stats");
+  std::string text = j.dump();
+  text.insert(text.rfind('}'), ", \"stats\": " + stats);
+  return text;
+}
+
+TEST_F(PlanIoTest, JsonNestedDeeperThanTheLimitIsAnInputErrorNotACrash) {
+  // 100,000 levels used to crash the reader (a recursive copy of the stats overflowed the stack).
+  std::string expectedPath = "stats";
+  for (int level = 3; level <= kMaxPlanNesting + 1; ++level) expectedPath += ".a";
+  const std::string deep = withStats(scene_, nested(100000, false));
+  InputError error("", 0, 0, "");
+  EXPECT_EQ(errorOf(deep, scene_, &error), "bad.json: error: " + expectedPath +
+                                               ": JSON nested deeper than 64 levels of arrays " +
+                                               "and objects (the limit of a plan file)");
+  EXPECT_EQ(error.file(), "bad.json");
+
+  // Arrays count the same; the path names the element where the limit is crossed.
+  std::string arrayPath = "stats.x";
+  for (int level = 4; level <= kMaxPlanNesting + 1; ++level) arrayPath += "[0]";
+  EXPECT_THAT(errorOf(withStats(scene_, "{\"x\": " + nested(100000, true) + "}"), scene_),
+              StartsWith("bad.json: error: " + arrayPath + ": JSON nested deeper than 64"));
+
+  // Exactly at the limit is fine: the plan object, stats and 62 objects in it; one more is not.
+  const Plan plan = parsePlan(withStats(scene_, nested(kMaxPlanNesting - 1, false)), "ok", scene_);
+  const json* inner = &plan.stats;
+  int objects = 0;
+  while (inner->is_object()) inner = &inner->at("a"), ++objects;
+  EXPECT_EQ(objects, kMaxPlanNesting - 1);
+  EXPECT_THAT(errorOf(withStats(scene_, nested(kMaxPlanNesting, false)), scene_),
+              HasSubstr("JSON nested deeper than 64 levels"));
+  const auto report = validatePlan(scene_, plan);
+  EXPECT_TRUE(report.valid()) << report.summary();
+}
+
+TEST_F(PlanIoTest, ReadPlanRejectsADeepFileToo) {
+  const std::string path = test::temporaryDirectory() + "/deep.json";
+  std::ofstream(path) << withStats(scene_, nested(100000, true));
+  try {
+    readPlan(path, scene_);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_THAT(e.problem(), HasSubstr("JSON nested deeper than 64 levels"));
+  }
 }
 
 }  // namespace

@@ -127,6 +127,101 @@ TEST_F(OneArmPlanTest, ThinObstacleBetweenTwoCollisionFreeFramesIsFound) {
   EXPECT_THAT(v->message, HasSubstr("between frames " + std::to_string(jump)));
 }
 
+TEST_F(OneArmPlanTest, AHugeMaxStepDoesNotCoarsenTheChecksBetweenFrames) {
+  // Every move in one frame and "max_step": 1000, so the density rule holds. The puck jumps from
+  // x = 4 to x = 6 at y = 5.5, through the 0.1-thick fence; neither frame touches it. The checks
+  // between frames are as fine as for the scene's default step (1 % of the 7-unit shorter side)
+  // whatever max_step the plan declares, and find the collision.
+  const double maxStep = 1000.0;
+  OneArmVariant variant;
+  variant.waypoints = {{4.0, 5.5, 0.0}, {6.0, 5.5, 0.0}};
+  variant.waypointSteps = {1, 1};
+  const sequencing::Plan plan = oneArmPlan(scene_, maxStep, variant);
+  ASSERT_LT(plan.frames.size(), 12u);
+  int jump = -1;
+  for (std::size_t k = 0; k + 1 < plan.frames.size(); ++k)
+    if (plan.frames[k].objects[0].x == 4.0 && plan.frames[k + 1].objects[0].x == 6.0)
+      jump = static_cast<int>(k);
+  ASSERT_GE(jump, 0);
+  const Polygon& fence = scene_.obstacles[0].polygon;
+  const Polygon& puck = scene_.objects[0].polygon;
+  for (const auto& f : plan.frames)
+    ASSERT_FALSE(exact::polygonsIntersect(transformed(puck, f.objects[0]), fence));
+
+  const ValidationReport report = validatePlan(scene_, plan);
+  expectOnlyKinds(report, {ViolationKind::ObjectObstacleCollision});
+  const Violation* v = firstOf(report, ViolationKind::ObjectObstacleCollision);
+  ASSERT_NE(v, nullptr);
+  EXPECT_THAT(v->bodies, ElementsAre("puck", "fence"));
+  EXPECT_EQ(v->frame, jump);
+  EXPECT_THAT(v->message, HasSubstr("between frames " + std::to_string(jump) + " and "));
+  // The 2-unit jump alone takes at least 2 / (0.25 * 0.07) sub-steps.
+  EXPECT_GT(report.statesChecked, plan.frames.size() + static_cast<std::size_t>(2 / 0.0175));
+
+  // The same plan with an honest max_step is reported for its density, and the collision found
+  // the same way.
+  sequencing::Plan honest = plan;
+  honest.maxStep = kOneArmStep;
+  const ValidationReport honestReport = validatePlan(scene_, honest);
+  EXPECT_EQ(honestReport.kinds(),
+            (std::vector<ViolationKind>{ViolationKind::ObjectObstacleCollision,
+                                        ViolationKind::FrameDensity}))
+      << describe(honestReport);
+}
+
+/// The fastest any joint turns between consecutive frames (rad/s).
+double largestJointSpeed(const sequencing::Plan& plan) {
+  double largest = 0.0;
+  for (std::size_t k = 0; k + 1 < plan.frames.size(); ++k)
+    for (std::size_t a = 0; a < plan.frames[k].arms.size(); ++a)
+      for (int j = 0; j < 3; ++j)
+        largest = std::max(largest, std::abs(angleDifference(plan.frames[k].arms[a][j],
+                                                             plan.frames[k + 1].arms[a][j])) /
+                                        (plan.frames[k + 1].t - plan.frames[k].t));
+  return largest;
+}
+
+TEST_F(OneArmPlanTest, JointSpeedIsCheckedAgainstTheDeclaredMaxJointSpeed) {
+  // Not declared (0, as in files written before the field): not checked.
+  ASSERT_EQ(plan_.maxJointSpeed, 0.0);
+  EXPECT_TRUE(validatePlan(scene_, plan_).valid());
+  const double fastest = largestJointSpeed(plan_);
+  ASSERT_GT(fastest, 0.0);
+  plan_.maxJointSpeed = fastest;
+  EXPECT_TRUE(validatePlan(scene_, plan_).valid()) << describe(validatePlan(scene_, plan_));
+  plan_.maxJointSpeed = fastest * (1 - 1e-6);
+  const ValidationReport report = validatePlan(scene_, plan_);
+  expectOnlyKinds(report, {ViolationKind::JointSpeed});
+  const Violation* v = firstOf(report, ViolationKind::JointSpeed);
+  ASSERT_NE(v, nullptr);
+  EXPECT_THAT(v->bodies, ElementsAre("arm"));
+  EXPECT_THAT(v->message, HasSubstr(" rad/s between frames "));
+  EXPECT_THAT(v->message, HasSubstr("(max_joint_speed "));
+  EXPECT_EQ(report.summary().find("joint speed") != std::string::npos, true) << report.summary();
+
+  // Frames 1e-9 s apart late in a long plan: rounding of the times is allowed for.
+  sequencing::Plan close = plan_;
+  close.maxJointSpeed = 1.0;
+  for (auto& f : close.frames) f.t = 1e4 + f.t * 1e3;  // slow enough everywhere
+  close.frames.front().t = 0.0;
+  close.makespan = close.frames.back().t;
+  for (auto& e : close.events) e.t = 1e4 + e.t * 1e3;
+  ASSERT_TRUE(validatePlan(scene_, close).valid()) << describe(validatePlan(scene_, close));
+  sequencing::PlanFrame copy = close.frames[middle_];
+  copy.t += 1e-9;
+  copy.arms[0][0] += 1e-9;  // exactly 1 rad/s, up to the rounding of t near 1e4
+  close.frames.insert(close.frames.begin() + middle_ + 1, copy);
+  // (The copy sits 1e-9 s after its frame: the frames around it stay as slow as before.)
+  const ValidationReport closeReport = validatePlan(scene_, close);
+  EXPECT_EQ(closeReport.count(ViolationKind::JointSpeed), 0u) << describe(closeReport);
+  close.frames[middle_ + 1].arms[0][0] += 1e-9;  // 2 rad/s
+  EXPECT_EQ(validatePlan(scene_, close).count(ViolationKind::JointSpeed), 1u);
+
+  plan_.maxJointSpeed = -1.0;
+  EXPECT_EQ(validatePlan(scene_, plan_).kinds(),
+            std::vector<ViolationKind>{ViolationKind::MalformedPlan});
+}
+
 TEST_F(OneArmPlanTest, ObjectMovingWhileNotHeld) {
   // Nudge the puck in one frame of the approach, before the grasp.
   const int k = firstHeld_ / 2;

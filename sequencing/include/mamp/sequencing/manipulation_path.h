@@ -55,7 +55,22 @@ struct ObjectTransfer {
 /// Joint-space durations: every joint moves at most `maxJointSpeed`.
 double jointTravelTime(const ArmConfig& from, const ArmConfig& to, double maxJointSpeed);
 
-/// Assigns waypoint times to a motion whose configs are set, at `maxJointSpeed`.
+/// Assigns waypoint times to a motion whose configs are set, at `maxJointSpeed`, each interval as
+/// long as its largest joint chord takes: exact for transits (joint interpolation). Carries need
+/// the scene: use the overload below.
 void timeMotion(Motion& motion, double maxJointSpeed);
+
+/// Assigns waypoint times so that no joint turns faster than `maxJointSpeed` at any instant of
+/// the motion as the schedule plays it: transits as above; for carries, whose arms follow inverse
+/// kinematics of the interpolated object pose (carryConfigsAt), each interval lasts as long as a
+/// bound on the peak joint rate along that path requires, which exceeds the chord's time where
+/// the path bends in joint space.
+void timeMotion(const Scene& scene, Motion& motion, double maxJointSpeed);
+
+/// The configurations of a carry's arms at fraction `f` of the way from waypoint w to w + 1:
+/// inverse kinematics on each hold's elbow branch at the interpolated object pose, so that every
+/// holder's wrist stays exactly on its grasp point (joint interpolation where IK fails).
+std::vector<ArmConfig> carryConfigsAt(const Scene& scene, const Motion& motion, std::size_t w,
+                                      double f);
 
 }  // namespace mamp::sequencing

@@ -47,6 +47,7 @@ struct Plan {
   std::vector<int> sequence;  // object indices in manipulation order
   double makespan = 0.0;
   double maxStep = 0.0;
+  double maxJointSpeed = 0.0;  // rad/s, the bound every joint keeps between frames; 0: not given
   std::vector<PlanEvent> events;
   std::vector<PlanFrame> frames;
   nlohmann::json stats = nlohmann::json::object();

@@ -15,6 +15,10 @@ namespace mamp::sequencing {
 /// The format identifier written to and required in the "format" field.
 inline constexpr const char* kPlanFormat = "mamp-plan/1";
 
+/// The deepest nesting of arrays and objects a plan file may have (the plan object is level 1; a
+/// plan needs 5). Deeper files are an InputError naming the JSON path where the limit is crossed.
+inline constexpr int kMaxPlanNesting = 64;
+
 /// Reads a plan file for `scene`; a missing or unreadable file is an InputError too.
 Plan readPlan(const std::string& path, const Scene& scene);
 

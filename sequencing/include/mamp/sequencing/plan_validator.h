@@ -33,10 +33,11 @@ enum class ViolationKind {
   TooFewHolders,            // an object moves held by fewer arms than it requires
   HoldConflict,             // more holders than required, or two arms on one grasp point
   FrameDensity,             // some point moves more than max_step between consecutive frames
+  JointSpeed,               // a joint turns faster than the plan's max_joint_speed
   MissingEvent,             // what an arm holds changes with no event naming it
 };
 
-inline constexpr std::size_t kViolationKindCount = 18;
+inline constexpr std::size_t kViolationKindCount = 19;
 
 /// The kind as printed: "arm-arm collision", "frame density", ...
 const char* toString(ViolationKind kind);
@@ -55,11 +56,14 @@ struct Violation {
 std::string formatViolation(const Violation& violation);
 
 struct ValidationOptions {
-  double positionTolerance = 1e-6;   // wrist on grasp point, poses: times the workspace size
-  double angleTolerance = 1e-6;      // grip angle, poses, rest configurations (radians)
-  double motionTolerance = 1e-9;     // a pose changing by more than this moves; also time slack
-  double stepSlack = 1e-9;           // allowance on max_step in the density check
-  double substepFraction = 0.25;     // between frames, nothing moves more than this * max_step
+  double positionTolerance = 1e-6;  // wrist on grasp point, poses: times the workspace size
+  double angleTolerance = 1e-6;     // grip angle, poses, rest configurations (radians)
+  double motionTolerance = 1e-9;    // a pose changing by more than this moves; also time slack
+  double stepSlack = 1e-9;          // allowance on max_step in the density check
+  double speedSlack = 1e-9;         // relative allowance on max_joint_speed
+  /// Between frames, nothing moves more than this times min(max_step, 1 % of the workspace's
+  /// shorter side) from one checked state to the next.
+  double substepFraction = 0.25;
   int maxSubsteps = 10000;           // per frame interval, for grossly sparse plans
   std::size_t maxViolations = 1000;  // kept in the report (the counts stay complete); 0: all
 };
