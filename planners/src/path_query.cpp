@@ -1,6 +1,7 @@
 #include "mamp/planners/path_query.h"
 
-#include <chrono>
+#include "mamp/core/timing.h"
+
 #include <limits>
 
 #include <ompl/base/PlannerData.h>
@@ -36,7 +37,7 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
 
   QueryOutcome outcome;
   outcome.plannerName = planner->getName();
-  const auto begin = std::chrono::steady_clock::now();
+  const auto begin = Clock::now();
   try {
     planner->setup();
   } catch (const ompl::Exception& e) {
@@ -52,7 +53,7 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
                     ob::exactSolnPlannerTerminationCondition(pdef))
               : ob::timedPlannerTerminationCondition(options.timeLimit);
   outcome.status = planner->solve(ptc);
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  outcome.seconds = secondsSince(begin);
   outcome.solved = outcome.status == ob::PlannerStatus::EXACT_SOLUTION;
 
   if (const auto* pf = dynamic_cast<const PotentialField*>(planner.get())) {

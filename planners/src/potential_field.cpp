@@ -1,6 +1,7 @@
 #include "mamp/planners/potential_field.h"
 
-#include <chrono>
+#include "mamp/core/timing.h"
+
 #include <cmath>
 #include <queue>
 #include <unordered_map>
@@ -169,10 +170,9 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
 
   const StateGrid& grid = *grid_;
   CellValidity validity(grid, *si_);
-  const auto prepareStart = std::chrono::steady_clock::now();
+  const auto prepareStart = Clock::now();
   const bool prepared = potential_->prepare(grid, si_, validity, scratch.goal, ptc);
-  potentialSeconds_ =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - prepareStart).count();
+  potentialSeconds_ = secondsSince(prepareStart);
   if (!prepared) {
     validityChecks_ = validity.checks();
     return ob::PlannerStatus::TIMEOUT;

@@ -60,6 +60,20 @@ double carryRate(const Scene& scene, const Motion& motion, std::size_t w) {
   return rate;
 }
 
+/// Waypoint times from interval durations: each interval lasts as long as its slowest joint
+/// chord, or `atLeast(w)` (the interval from waypoint w - 1 to w) when that is longer.
+template <typename Lower>
+void timeWaypoints(Motion& motion, double maxJointSpeed, Lower atLeast) {
+  motion.times.assign(motion.configs.size(), 0.0);
+  for (std::size_t w = 1; w < motion.configs.size(); ++w) {
+    double step = atLeast(w);
+    for (std::size_t k = 0; k < motion.arms.size(); ++k)
+      step = std::max(
+          step, jointTravelTime(motion.configs[w - 1][k], motion.configs[w][k], maxJointSpeed));
+    motion.times[w] = motion.times[w - 1] + step;
+  }
+}
+
 }  // namespace
 
 void timeMotion(const Scene& scene, Motion& motion, double maxJointSpeed) {
@@ -67,26 +81,12 @@ void timeMotion(const Scene& scene, Motion& motion, double maxJointSpeed) {
     timeMotion(motion, maxJointSpeed);
     return;
   }
-  motion.times.assign(motion.configs.size(), 0.0);
-  for (std::size_t w = 1; w < motion.configs.size(); ++w) {
-    double step = 0.0;
-    for (std::size_t k = 0; k < motion.arms.size(); ++k)
-      step = std::max(
-          step, jointTravelTime(motion.configs[w - 1][k], motion.configs[w][k], maxJointSpeed));
-    step = std::max(step, carryRate(scene, motion, w - 1) / maxJointSpeed);
-    motion.times[w] = motion.times[w - 1] + step;
-  }
+  timeWaypoints(motion, maxJointSpeed,
+                [&](std::size_t w) { return carryRate(scene, motion, w - 1) / maxJointSpeed; });
 }
 
 void timeMotion(Motion& motion, double maxJointSpeed) {
-  motion.times.assign(motion.configs.size(), 0.0);
-  for (std::size_t w = 1; w < motion.configs.size(); ++w) {
-    double step = 0.0;
-    for (std::size_t k = 0; k < motion.arms.size(); ++k)
-      step = std::max(
-          step, jointTravelTime(motion.configs[w - 1][k], motion.configs[w][k], maxJointSpeed));
-    motion.times[w] = motion.times[w - 1] + step;
-  }
+  timeWaypoints(motion, maxJointSpeed, [](std::size_t) { return 0.0; });
 }
 
 }  // namespace mamp::sequencing

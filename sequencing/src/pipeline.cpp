@@ -1,22 +1,14 @@
 #include "mamp/sequencing/pipeline.h"
 
-#include <chrono>
-
 #include <ompl/base/ScopedState.h>
 
 #include "mamp/core/planning_spaces.h"
+#include "mamp/core/timing.h"
 #include "mamp/planners/path_query.h"
 
 namespace mamp::sequencing {
 
 namespace ob = ompl::base;
-
-namespace {
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-}  // namespace
 
 ManipulationPipeline::ManipulationPipeline(SceneGeometryPtr geometry, PipelineConfig config)
     : geometry_(std::move(geometry)),

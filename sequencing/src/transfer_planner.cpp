@@ -1,12 +1,12 @@
 #include "mamp/sequencing/transfer_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include <ompl/base/ScopedState.h>
 
 #include "mamp/core/arm_space.h"
+#include "mamp/core/timing.h"
 #include "mamp/planners/path_query.h"
 
 namespace mamp::sequencing {
@@ -14,11 +14,6 @@ namespace mamp::sequencing {
 namespace ob = ompl::base;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// Upper bound on how far any point of the holding arms moves between two sets of configs.
 double armsDisplacement(const Scene& scene, const Grasp& grasp, const std::vector<ArmConfig>& a,
