@@ -3,7 +3,9 @@
 add_library(mamp_core
   src/arm_kinematics.cpp
   src/arm_space.cpp
+  src/c_obstacles.cpp
   src/collision.cpp
+  src/convex_geometry.cpp
   src/convex_decomposition.cpp
   src/exact_geometry.cpp
   src/goal_edit.cpp

@@ -1,5 +1,12 @@
 # mamp_planners: the PotentialField planner, its potentials, the planner registry and configuration.
 add_library(mamp_planners
+  src/cell_tree.cpp
+  src/certified_cspace.cpp
+  src/certified_search.cpp
+  src/cspace_cache.cpp
+  src/cspace_layer.cpp
+  src/grid_search.cpp
+  src/passable_connectivity.cpp
   src/grid_nf1_potential.cpp
   src/nf1.cpp
   src/param_value_check.cpp

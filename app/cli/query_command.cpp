@@ -114,6 +114,15 @@ class QueryCommand : public Command {
                 << "\n";
     std::cout << "expanded " << static_cast<long long>(median(cells)) << " cells, graph "
               << static_cast<long long>(median(vertices)) << " vertices\n";
+    if (last.potentialField && last.potentialField->certified) {
+      const auto& pf = *last.potentialField;
+      std::cout << "cspace   " << pf.fullCells << " FULL, " << pf.mixedCells << " MIXED, "
+                << pf.emptyCells << " EMPTY cells; " << pf.layersBuilt << " layers built, "
+                << pf.layersReused << " reused; " << pf.cspaceSeconds * 1000.0 << " ms\n"
+                << "search   " << pf.validityChecks << " validity checks, " << pf.motionChecks
+                << " motion checks, " << pf.freeMoves << " free moves, " << pf.splits
+                << " cells split (deepest level " << pf.deepestLevel << ")\n";
+    }
 
     if (!output_.empty()) {
       try {

@@ -111,7 +111,7 @@ void BM_GridNf1Prepare(benchmark::State& state) {
   ob::ScopedState<> goal(si);
   setArmConfig(goal.get(), {0.9, 0.4, 0.0});
   const auto never = ob::plannerNonTerminatingCondition();
-  CellValidity warm(grid, *si);
+  CellValidity warm(grid, *si, goal.get());
   GridNf1Potential potential;
   if (cached) potential.prepare(grid, si, warm, goal.get(), never);
   std::uint64_t checks = 0;
@@ -120,7 +120,7 @@ void BM_GridNf1Prepare(benchmark::State& state) {
       bool done = potential.prepare(grid, si, warm, goal.get(), never);
       benchmark::DoNotOptimize(done);
     } else {
-      CellValidity validity(grid, *si);
+      CellValidity validity(grid, *si, goal.get());
       bool done = potential.prepare(grid, si, validity, goal.get(), never);
       benchmark::DoNotOptimize(done);
       checks += validity.checks();

@@ -38,15 +38,24 @@ ObjectValidityChecker::ObjectValidityChecker(ob::SpaceInformation* si, SceneGeom
   workspaceView_.workspace = scene.workspace;
   for (const auto& obstacle : scene.obstacles)
     workspaceView_.staticObstacles.push_back(obstacle.polygon);
+  workspaceView_.fixedObstacleCount = workspaceView_.staticObstacles.size();
   for (const auto& placed : world_)
     if (placed.object != object_)
       workspaceView_.staticObstacles.push_back(
           transformed(scene.objects[placed.object].polygon, placed.pose));
   workspaceView_.body = scene.objects[object_].polygon;
+  workspaceView_.checkedBody = geometry_->clearanceShape(object_).polygon();
 }
 
 void ObjectValidityChecker::addPredicate(PosePredicate predicate) {
   predicates_.push_back(std::move(predicate));
+  workspaceView_.hasConstraints = true;
+}
+
+bool ObjectValidityChecker::satisfiesConstraints(const Pose2& pose) const {
+  for (const auto& predicate : predicates_)
+    if (!predicate(pose)) return false;
+  return true;
 }
 
 bool ObjectValidityChecker::isCollisionFree(const Pose2& pose) const {
@@ -55,10 +64,7 @@ bool ObjectValidityChecker::isCollisionFree(const Pose2& pose) const {
 
 bool ObjectValidityChecker::isValid(const Pose2& pose) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
-  if (!isCollisionFree(pose)) return false;
-  for (const auto& predicate : predicates_)
-    if (!predicate(pose)) return false;
-  return true;
+  return isCollisionFree(pose) && satisfiesConstraints(pose);
 }
 
 bool ObjectValidityChecker::isValid(const ob::State* state) const {

@@ -59,6 +59,8 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
   if (const auto* pf = dynamic_cast<const PotentialField*>(planner.get())) {
     outcome.expandedCells = pf->expandedCells();
     outcome.provedInfeasible = pf->provedInfeasible();
+    outcome.notFoundAtResolution = pf->answer() == PotentialFieldAnswer::NotFoundAtResolution;
+    outcome.potentialField = pf->counts();
   }
   if (const auto* pf = dynamic_cast<const PotentialField*>(planner.get());
       options.countGraph && pf) {
@@ -83,7 +85,11 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
 
 std::string describeOutcome(const QueryOutcome& outcome) {
   if (outcome.solved) return "solved";
-  if (outcome.provedInfeasible) return "proved infeasible (no path at the grid's resolution)";
+  if (outcome.provedInfeasible) return "proved infeasible (no path exists)";
+  if (outcome.notFoundAtResolution)
+    return outcome.potentialField && outcome.potentialField->timeLimit
+               ? "no path found at this resolution (time limit)"
+               : "no path found at this resolution (refinement limit)";
   switch (static_cast<ob::PlannerStatus::StatusType>(outcome.status)) {
     case ob::PlannerStatus::TIMEOUT:
       return "timeout (no path found in the time limit)";

@@ -1,9 +1,9 @@
 #include "mamp/planners/potential_field.h"
 
-#include "mamp/core/timing.h"
-
+#include <algorithm>
 #include <cmath>
-#include <queue>
+#include <map>
+#include <tuple>
 #include <unordered_map>
 
 #include <ompl/base/PlannerData.h>
@@ -11,7 +11,14 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include "certified_search.h"
+#include "grid_search.h"
+#include "mamp/core/ignored_values.h"
+#include "mamp/core/object_space.h"
 #include "mamp/core/rigid_body_workspace.h"
+#include "mamp/core/timing.h"
+#include "mamp/planners/cspace/certified_cspace.h"
+#include "mamp/planners/cspace/cspace_cache.h"
 #include "mamp/planners/distance_potential.h"
 #include "mamp/planners/grid_nf1_potential.h"
 #include "mamp/planners/workspace_nf1_potential.h"
@@ -22,10 +29,10 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
-    : ob::Planner(si, "PotentialField") {
+    : ob::Planner(si, "PotentialField"), cache_(CSpaceCache::shared()) {
   specs_.approximateSolutions = false;
   specs_.directed = true;
-  specs_.provingSolutionNonExistence = true;  // exhausting the reachable grid proves it
+  specs_.provingSolutionNonExistence = true;  // on a certified space (see the header)
 
   declareParam<unsigned>("position_cells", this, &PotentialField::setPositionCells,
                          &PotentialField::getPositionCells, "2:1:4096");
@@ -43,11 +50,15 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                          &PotentialField::getBitmapCells, "8:1:8192");
   declareParam<bool>("direct_connection", this, &PotentialField::setDirectConnection,
                      &PotentialField::getDirectConnection, "0,1");
+  declareParam<bool>("certified", this, &PotentialField::setCertified,
+                     &PotentialField::getCertified, "0,1");
+  declareParam<unsigned>("max_refinement", this, &PotentialField::setMaxRefinement,
+                         &PotentialField::getMaxRefinement, "0:1:8");
 
   addPlannerProgressProperty("expanded cells INTEGER",
-                             [this] { return std::to_string(expanded_); });
+                             [this] { return std::to_string(counts_.expanded); });
   addPlannerProgressProperty("validity checks INTEGER",
-                             [this] { return std::to_string(validityChecks_); });
+                             [this] { return std::to_string(counts_.validityChecks); });
 }
 
 PotentialField::~PotentialField() = default;
@@ -73,6 +84,9 @@ void PotentialField::setJointCells(unsigned cells) {
 void PotentialField::setBitmapCells(unsigned cells) {
   bitmapCells_ = checkedCells("bitmap_cells", cells, 8, 8192);
 }
+void PotentialField::setMaxRefinement(unsigned levels) {
+  maxRefinement_ = checkedCells("max_refinement", levels, 0, 8);
+}
 
 void PotentialField::setEpsilon(double epsilon) {
   if (!(epsilon >= 0.0 && epsilon <= 1.0)) throw ompl::Exception("epsilon must be from 0 to 1");
@@ -92,20 +106,26 @@ void PotentialField::setArbitration(const std::string& arbitration) {
   arbitration_ = arbitration;
 }
 
+std::vector<bool> PotentialField::valuesTheCheckerIgnores() const {
+  const auto* ignoring = dynamic_cast<const IgnoredValues*>(si_->getStateValidityChecker().get());
+  return ignoring ? ignoring->ignoredValues() : std::vector<bool>{};
+}
+
 void PotentialField::setup() {
   ob::Planner::setup();
-  grid_ = std::make_unique<StateGrid>(si_->getStateSpace(), resolution_);
+  grid_ = std::make_unique<StateGrid>(si_->getStateSpace(), resolution_, valuesTheCheckerIgnores());
   potential_ = customPotential_ ? customPotential_ : choosePotential();
 }
 
 void PotentialField::clear() {
   ob::Planner::clear();
-  parentDirection_.clear();
-  parentDirection_.shrink_to_fit();
-  expanded_ = validityChecks_ = motionChecks_ = reached_ = 0;
-  potentialSeconds_ = 0.0;
-  provedInfeasible_ = false;
-  startCell_ = StateGrid::kNoCell;
+  cspace_.reset();
+  certifiedSearch_.reset();
+  gridSearch_.reset();
+  validity_.reset();
+  counts_ = Counts{};
+  answer_ = PotentialFieldAnswer::None;
+  if (cache_) cache_->clear();
 }
 
 GridPotentialPtr PotentialField::choosePotential() const {
@@ -141,147 +161,206 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   const ob::State* start = pis_.nextStart();
   if (!start) return ob::PlannerStatus::INVALID_START;
 
-  // Scratch states live for the whole solve, so the loop below never allocates per cell.
-  struct Scratch {
+  struct GoalState {
     const ob::SpaceInformationPtr& si;
-    ob::State *goal, *current, *next;
-    explicit Scratch(const ob::SpaceInformationPtr& s)
-        : si(s), goal(s->allocState()), current(s->allocState()), next(s->allocState()) {}
-    ~Scratch() {
-      si->freeState(goal);
-      si->freeState(current);
-      si->freeState(next);
-    }
-  } scratch(si_);
-  goal->sampleGoal(scratch.goal);
-  if (!si_->isValid(scratch.goal)) return ob::PlannerStatus::INVALID_GOAL;
+    ob::State* state;
+    explicit GoalState(const ob::SpaceInformationPtr& s) : si(s), state(s->allocState()) {}
+    ~GoalState() { si->freeState(state); }
+  } goalState(si_);
+  goal->sampleGoal(goalState.state);
+  if (!si_->isValid(goalState.state)) return ob::PlannerStatus::INVALID_GOAL;
 
-  expanded_ = validityChecks_ = motionChecks_ = reached_ = 0;
-  potentialSeconds_ = 0.0;
-  provedInfeasible_ = false;
+  cspace_.reset();
+  certifiedSearch_.reset();
+  gridSearch_.reset();
+  validity_.reset();
+  counts_ = Counts{};
+  answer_ = PotentialFieldAnswer::None;
   if (directConnection_) {
-    ++motionChecks_;
-    if (si_->checkMotion(start, scratch.goal)) {
-      auto path = std::make_shared<og::PathGeometric>(si_, start, scratch.goal);
-      pdef_->addSolutionPath(path, false, 0.0, getName());
+    ++counts_.motionChecks;
+    if (si_->checkMotion(start, goalState.state)) {
+      addPath({const_cast<ob::State*>(start), goalState.state});
       return ob::PlannerStatus::EXACT_SOLUTION;
     }
   }
 
-  const StateGrid& grid = *grid_;
-  CellValidity validity(grid, *si_);
-  const auto prepareStart = Clock::now();
-  const bool prepared = potential_->prepare(grid, si_, validity, scratch.goal, ptc);
-  potentialSeconds_ = secondsSince(prepareStart);
-  if (!prepared) {
-    validityChecks_ = validity.checks();
-    return ob::PlannerStatus::TIMEOUT;
-  }
-
-  parentDirection_.assign(grid.cellCount(), 0);
-  const std::size_t goalCell = grid.cellOf(scratch.goal);
-  startCell_ = grid.cellOf(start);
-  parentDirection_[startCell_] = kRootDirection;
-  reached_ = 1;
-
-  std::vector<OpenCell> storage;
-  storage.reserve(1u << 14);
-  std::priority_queue<OpenCell, std::vector<OpenCell>, std::greater<OpenCell>> open(
-      std::greater<OpenCell>(), std::move(storage));
-  std::uint64_t order = 0;
-  open.push({potential_->value(startCell_, start), order++, startCell_});
-
-  ob::PlannerStatus status = kInfeasibleStatus;
-  while (!open.empty()) {
-    if ((expanded_ & 63u) == 0) {
-      validityChecks_ = validity.checks();  // keeps the progress property live
-      if (ptc) {
-        status = ob::PlannerStatus::TIMEOUT;
-        break;
-      }
-    }
-    const std::size_t cell = open.top().cell;
-    open.pop();
-    ++expanded_;
-    const ob::State* current = start;
-    if (cell != startCell_) {
-      grid.cellCenter(cell, scratch.current);
-      current = scratch.current;
-    }
-    if (grid.adjacentOrSame(cell, goalCell)) {
-      ++motionChecks_;
-      if (si_->checkMotion(current, scratch.goal)) {
-        pdef_->addSolutionPath(tracePath(cell, start, scratch.goal), false, 0.0, getName());
-        status = ob::PlannerStatus::EXACT_SOLUTION;
-        break;
-      }
-    }
-    for (unsigned d = 0; d < grid.directionCount(); ++d) {
-      const std::size_t n = grid.neighbour(cell, d);
-      if (n == StateGrid::kNoCell || parentDirection_[n] != 0 || !validity.valid(n)) continue;
-      grid.cellCenter(n, scratch.next);
-      ++motionChecks_;
-      if (!si_->checkMotion(current, scratch.next)) continue;  // another parent may still reach n
-      parentDirection_[n] = static_cast<std::uint8_t>(d + 1);
-      ++reached_;
-      double u = potential_->value(n, scratch.next);
-      // A potential may rule out a cell next to the goal cell (a wavefront only steps along one
-      // axis), yet the straight connection to the goal from it may be free: keep such cells.
-      if (!std::isfinite(u) && grid.adjacentOrSame(n, goalCell)) u = 0.0;
-      if (std::isfinite(u)) open.push({u, order++, n});
-    }
-  }
-  validityChecks_ = validity.checks();
-  provedInfeasible_ = status == kInfeasibleStatus;
-  return status;
+  const auto* rigid =
+      dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
+  const bool se2 = si_->getStateSpace()->getType() == ob::STATE_SPACE_SE2;
+  return certified_ && rigid && se2 ? solveCertified(start, goalState.state, ptc)
+                                    : solveOnGrid(start, goalState.state, ptc);
 }
 
-ob::PathPtr PotentialField::tracePath(std::size_t lastCell, const ob::State* start,
-                                      const ob::State* goal) const {
-  std::vector<std::size_t> cells;
-  for (std::size_t cell = lastCell; cell != startCell_;) {
-    cells.push_back(cell);
-    cell = grid_->neighbour(cell, StateGrid::opposite(parentDirection_[cell] - 1u));
+ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const ob::State* goal,
+                                                 const ob::PlannerTerminationCondition& ptc) {
+  const auto& body =
+      *dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
+  const RigidBodyWorkspace& workspace = body.rigidBodyWorkspace();
+  cspace_ = std::make_unique<CertifiedCSpace>(
+      workspace,
+      se2CellGrid(workspace.workspace, resolution_.positionCells, resolution_.thetaCells), cache_);
+  const CertifiedCSpace::Stats& built = cspace_->stats();
+  counts_.certified = true;
+  counts_.cspaceSeconds = built.seconds;
+  counts_.layersBuilt = built.layersBuilt;
+  counts_.layersReused = built.layersReused;
+  counts_.fullCells = built.fullCells;
+  counts_.emptyCells = built.emptyCells;
+  counts_.mixedCells = built.mixedCells;
+
+  certifiedSearch_ =
+      std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_, maxRefinement_);
+  // A proof on the level-0 cells needs no potential: try it first.
+  std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
+  if (!found) {
+    validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
+    const auto prepareStart = Clock::now();
+    const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
+    counts_.potentialSeconds = secondsSince(prepareStart);
+    found = prepared ? certifiedSearch_->run(ptc) : SearchAnswer::TimeLimit;
   }
+  const SearchCounts& c = certifiedSearch_->counts();
+  counts_.expanded = c.expanded;
+  counts_.reached = c.reached;
+  counts_.validityChecks = c.validityChecks + (validity_ ? validity_->checks() : 0);
+  counts_.motionChecks += c.motionChecks;
+  counts_.freeMoves = c.freeMoves;
+  counts_.splits = c.splits;
+  counts_.deepestLevel = c.deepestLevel;
+  switch (*found) {
+    case SearchAnswer::Solved: {
+      std::vector<ob::State*> states;
+      for (const Pose2& pose : certifiedSearch_->path()) {
+        states.push_back(si_->allocState());
+        setPose(states.back(), pose);
+      }
+      // The exact start and goal, not their copies through Pose2 (no rounding at the ends).
+      si_->copyState(states.front(), start);
+      si_->copyState(states.back(), goal);
+      addPath(states);
+      for (ob::State* s : states) si_->freeState(s);
+      return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+    case SearchAnswer::ProvedInfeasible:
+      answer_ = PotentialFieldAnswer::ProvedInfeasible;
+      return kInfeasibleStatus;
+    case SearchAnswer::TimeLimit:
+      counts_.timeLimit = true;
+      break;
+    case SearchAnswer::DepthLimit:
+      break;
+  }
+  answer_ = PotentialFieldAnswer::NotFoundAtResolution;
+  return ob::PlannerStatus::TIMEOUT;
+}
+
+ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::State* goal,
+                                              const ob::PlannerTerminationCondition& ptc) {
+  validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
+  const auto prepareStart = Clock::now();
+  const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
+  counts_.potentialSeconds = secondsSince(prepareStart);
+  if (!prepared) {
+    counts_.validityChecks = validity_->checks();
+    counts_.timeLimit = true;
+    answer_ = PotentialFieldAnswer::NotFoundAtResolution;
+    return ob::PlannerStatus::TIMEOUT;
+  }
+  gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_);
+  const GridSearch::Answer found = gridSearch_->run(start, goal, ptc);
+  counts_.expanded = gridSearch_->expanded();
+  counts_.reached = gridSearch_->reached();
+  counts_.validityChecks = validity_->checks();
+  counts_.motionChecks += gridSearch_->motionChecks();
+  if (found != GridSearch::Answer::Solved) {
+    counts_.timeLimit = found == GridSearch::Answer::TimeLimit;
+    answer_ = PotentialFieldAnswer::NotFoundAtResolution;
+    return ob::PlannerStatus::TIMEOUT;
+  }
+  // Start, the cells' centres, goal; values the grid leaves out go from the start's to the
+  // goal's along the path (no check depends on them).
+  const std::vector<std::size_t>& cells = gridSearch_->pathCells();
+  std::vector<ob::State*> states{si_->cloneState(start)};
+  for (std::size_t i = 1; i < cells.size(); ++i) {
+    states.push_back(si_->cloneState(start));
+    grid_->cellCenter(cells[i], states.back());
+  }
+  states.push_back(si_->cloneState(goal));
+  const std::vector<bool> ignored = valuesTheCheckerIgnores();
+  if (std::find(ignored.begin(), ignored.end(), true) != ignored.end() && states.size() > 2) {
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    ob::State* along = si_->allocState();
+    std::vector<double> reals, ignoredReals;
+    for (std::size_t i = 1; i + 1 < states.size(); ++i) {
+      space->interpolate(start, goal, static_cast<double>(i) / (states.size() - 1), along);
+      space->copyToReals(ignoredReals, along);
+      space->copyToReals(reals, states[i]);
+      for (std::size_t v = 0; v < reals.size() && v < ignored.size(); ++v)
+        if (ignored[v]) reals[v] = ignoredReals[v];
+      space->copyFromReals(states[i], reals);
+    }
+    si_->freeState(along);
+  }
+  addPath(states);
+  for (ob::State* s : states) si_->freeState(s);
+  return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void PotentialField::addPath(const std::vector<ob::State*>& states) {
   auto path = std::make_shared<og::PathGeometric>(si_);
-  path->append(start);
-  ob::State* center = si_->allocState();
-  for (auto it = cells.rbegin(); it != cells.rend(); ++it) {
-    grid_->cellCenter(*it, center);
-    path->append(center);
-  }
-  si_->freeState(center);
-  path->append(goal);
-  return path;
+  for (const ob::State* s : states) path->append(s);
+  pdef_->addSolutionPath(path, false, 0.0, getName());
+  answer_ = PotentialFieldAnswer::Solved;
 }
 
 void PotentialField::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
-  if (!grid_ || parentDirection_.empty()) return;
   // The search tree: every cell reached, with an edge from the cell that reached it. PlannerData
-  // tells vertices apart by state pointer, so each cell gets its own state; decoupling copies
+  // tells vertices apart by state pointer, so each vertex gets its own state; decoupling copies
   // them into the PlannerData, after which ours are freed.
-  std::unordered_map<std::size_t, ob::State*> states;
-  auto vertexOf = [&](std::size_t cell) {
-    ob::State*& state = states[cell];
-    if (!state) {
-      state = si_->allocState();
-      grid_->cellCenter(cell, state);
+  std::vector<ob::State*> owned;
+  if (certifiedSearch_) {
+    std::map<std::tuple<double, double, double>, ob::State*> byPose;
+    auto vertexOf = [&](const Pose2& pose) {
+      ob::State*& state = byPose[{pose.x, pose.y, pose.theta}];
+      if (!state) {
+        state = si_->allocState();
+        owned.push_back(state);
+        setPose(state, pose);
+      }
+      return ob::PlannerDataVertex(state);
+    };
+    data.addStartVertex(vertexOf(certifiedSearch_->startPose()));
+    certifiedSearch_->forEachTreeEdge(
+        [&](const Pose2& from, const Pose2& to) { data.addEdge(vertexOf(from), vertexOf(to)); });
+  } else if (gridSearch_) {
+    const auto& parents = gridSearch_->parentDirections();
+    std::unordered_map<std::size_t, ob::State*> states;
+    auto vertexOf = [&](std::size_t cell) {
+      ob::State*& state = states[cell];
+      if (!state) {
+        state = si_->allocState();
+        owned.push_back(state);
+        // Values the grid leaves out are zero here: PlannerData needs a whole state.
+        si_->getStateSpace()->copyFromReals(
+            state, std::vector<double>(si_->getStateSpace()->getValueLocations().size(), 0.0));
+        grid_->cellCenter(cell, state);
+      }
+      return ob::PlannerDataVertex(state);
+    };
+    for (std::size_t cell = 0; cell < parents.size(); ++cell) {
+      const std::uint8_t direction = parents[cell];
+      if (direction == 0) continue;
+      if (direction == GridSearch::kRoot) {
+        data.addStartVertex(vertexOf(cell));
+        continue;
+      }
+      const std::size_t parent = grid_->neighbour(cell, StateGrid::opposite(direction - 1u));
+      data.addEdge(vertexOf(parent), vertexOf(cell));
     }
-    return ob::PlannerDataVertex(state);
-  };
-  for (std::size_t cell = 0; cell < parentDirection_.size(); ++cell) {
-    const std::uint8_t direction = parentDirection_[cell];
-    if (direction == 0) continue;
-    if (direction == kRootDirection) {
-      data.addStartVertex(vertexOf(cell));
-      continue;
-    }
-    const std::size_t parent = grid_->neighbour(cell, StateGrid::opposite(direction - 1u));
-    data.addEdge(vertexOf(parent), vertexOf(cell));
   }
   data.decoupleFromPlanner();
-  for (auto& entry : states) si_->freeState(entry.second);
+  for (ob::State* s : owned) si_->freeState(s);
 }
 
 }  // namespace mamp::planners

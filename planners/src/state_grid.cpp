@@ -10,14 +10,25 @@ namespace mamp::planners {
 
 namespace ob = ompl::base;
 
-StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resolution)
+StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resolution,
+                     const std::vector<bool>& leaveOut)
     : space_(space) {
   // copyToReals needs the value locations, which only setup() computes.
   if (space->getValueLocations().empty()) space->setup();
   addAxes(space.get(), false, resolution);
-  if (axes_.size() != space->getValueLocations().size())
+  const std::size_t values = space->getValueLocations().size();
+  if (axes_.size() != values)
     throw std::invalid_argument("state space '" + space->getName() +
                                 "' has values the grid cannot place");
+  for (unsigned v = 0; v < axes_.size(); ++v) axes_[v].value = v;
+  if (!leaveOut.empty()) {
+    std::vector<GridAxis> kept;
+    for (const GridAxis& axis : axes_)
+      if (axis.value >= leaveOut.size() || !leaveOut[axis.value]) kept.push_back(axis);
+    leavesValuesOut_ = kept.size() != axes_.size() && !kept.empty();
+    if (leavesValuesOut_) axes_ = std::move(kept);
+  }
+  scratch_.resize(values);
   strides_.resize(axes_.size());
   std::size_t stride = 1;
   for (std::size_t k = axes_.size(); k-- > 0;) {
@@ -27,7 +38,6 @@ StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resol
     stride *= axes_[k].cells;
   }
   cellCount_ = stride;
-  scratch_.resize(axes_.size());
 }
 
 void StateGrid::addAxes(const ob::StateSpace* space, bool insideSE2,
@@ -60,7 +70,7 @@ std::size_t StateGrid::cellOf(const ob::State* state) const {
   std::size_t cell = 0;
   for (std::size_t k = 0; k < axes_.size(); ++k) {
     const GridAxis& axis = axes_[k];
-    long i = static_cast<long>(std::floor((scratch_[k] - axis.low) / axis.cellWidth()));
+    long i = static_cast<long>(std::floor((scratch_[axis.value] - axis.low) / axis.cellWidth()));
     const long n = static_cast<long>(axis.cells);
     i = axis.wraps ? ((i % n) + n) % n : std::clamp(i, 0L, n - 1);
     cell += static_cast<std::size_t>(i) * strides_[k];
@@ -69,8 +79,9 @@ std::size_t StateGrid::cellOf(const ob::State* state) const {
 }
 
 void StateGrid::cellCenter(std::size_t cell, ob::State* state) const {
+  if (leavesValuesOut_) space_->copyToReals(scratch_, state);
   for (std::size_t k = 0; k < axes_.size(); ++k)
-    scratch_[k] =
+    scratch_[axes_[k].value] =
         axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
   space_->copyFromReals(state, scratch_);
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <deque>
+#include <random>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -48,8 +49,12 @@ void expectValidPath(const test::ObjectQuery& q, og::PathGeometric& path) {
   EXPECT_EQ(q.si->distance(path.getStates().back(), q.goal->get()), 0.0);
   for (std::size_t i = 0; i < path.getStateCount(); ++i)
     EXPECT_TRUE(q.si->isValid(path.getState(i))) << i;
-  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-    EXPECT_TRUE(q.si->checkMotion(path.getState(i), path.getState(i + 1))) << i;
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+    const Pose2 a = poseOf(path.getState(i)), b = poseOf(path.getState(i + 1));
+    EXPECT_TRUE(q.si->checkMotion(path.getState(i), path.getState(i + 1)))
+        << "move " << i << " of " << path.getStateCount() << ": (" << a.x << ", " << a.y << ", "
+        << a.theta << ") -> (" << b.x << ", " << b.y << ", " << b.theta << ")";
+  }
 }
 
 TEST(PotentialField, SolvesANarrowBendingCorridor) {
@@ -119,29 +124,101 @@ std::size_t reachableCells(const test::ObjectQuery& q, const StateGrid& grid) {
   return count;
 }
 
-TEST(PotentialField, ProvesAWalledOffGoalInfeasibleAfterExpandingEveryReachableCell) {
+TEST(PotentialField, ProvesAWalledOffGoalInfeasibleOnTheCertifiedSpace) {
   const auto q = test::makeObjectQuery("tests/data/scenes/walled_goal.yaml", "puck");
-  const auto coarse = [](PotentialField& pf) {
-    pf.setPositionCells(48);
-    pf.setThetaCells(16);
-  };
-  const PfRun run = runPf(q, 60.0, coarse);
+  const PfRun run = runPf(q, 60.0);
   EXPECT_EQ(run.status, kInfeasibleStatus);
   EXPECT_TRUE(run.planner->provedInfeasible());
+  EXPECT_EQ(run.planner->answer(), PotentialFieldAnswer::ProvedInfeasible);
+  EXPECT_TRUE(run.planner->counts().certified);
   EXPECT_TRUE(run.planner->getSpecs().provingSolutionNonExistence);
-  // A breadth-first search with the same checks but none of PF's code reaches the same cells.
+  // The proof is the connectivity of cells that are not FULL: no cell needed a check.
+  EXPECT_EQ(run.planner->counts().validityChecks, 0u);
+  EXPECT_GT(run.planner->counts().fullCells, 0u);
+}
+
+TEST(PotentialField, ProvesTheInfeasibleStepsOfThePapersScene) {
+  // With the others at their goals, OBJ_1 and OBJ_3 cannot reach the dead end (koga1992.yaml).
+  for (const char* object : {"OBJ_1", "OBJ_3"}) {
+    const auto q = test::makeObjectQuery("scenes/koga1992.yaml", object, true);
+    const PfRun run = runPf(q, 60.0);
+    EXPECT_TRUE(run.planner->provedInfeasible()) << object;
+  }
+  const auto q = test::makeObjectQuery("scenes/no_solution.yaml", "BLOCK");
+  EXPECT_TRUE(runPf(q, 60.0).planner->provedInfeasible());
+}
+
+TEST(PotentialField, ExhaustingAnUncertifiedGridIsNoProof) {
+  // Checking cell centres only, as Barraquand and Latombe do, says nothing between the centres:
+  // the same walled goal is "not found at this resolution", never "proved infeasible". The
+  // search then expands exactly the cells a breadth-first search with the same checks reaches.
+  const auto q = test::makeObjectQuery("tests/data/scenes/walled_goal.yaml", "puck");
+  const PfRun run = runPf(q, 60.0, [](PotentialField& pf) {
+    pf.setCertified(false);
+    pf.setPositionCells(48);
+    pf.setThetaCells(16);
+  });
+  EXPECT_EQ(run.status, ob::PlannerStatus::TIMEOUT);
+  EXPECT_FALSE(run.planner->provedInfeasible());
+  EXPECT_EQ(run.planner->answer(), PotentialFieldAnswer::NotFoundAtResolution);
+  EXPECT_FALSE(run.planner->counts().timeLimit);
   EXPECT_EQ(run.planner->expandedCells(), reachableCells(q, *run.planner->grid()));
   ob::PlannerData data(q.si);
   run.planner->getPlannerData(data);
   EXPECT_EQ(data.numVertices(), run.planner->expandedCells());
-  EXPECT_EQ(run.planner->reachedCells(), data.numVertices());
 }
 
-TEST(PotentialField, ReportsTimeoutWhenTheTerminationConditionFires) {
+TEST(PotentialField, ThreadsASlotNoCellCentreFitsByRefining) {
+  // tests/data/scenes/slot.yaml: the bar passes only within about two degrees of flat.
+  const auto q = test::makeObjectQuery("tests/data/scenes/slot.yaml", "bar");
+  const PfRun run = runPf(q, 10.0);
+  ASSERT_FALSE(run.planner->provedInfeasible());
+  ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *run.path);
+  EXPECT_GT(run.planner->counts().splits, 0u);
+  EXPECT_GE(run.planner->counts().deepestLevel, 2u);
+  // And never a proof, at any resolution or refinement depth.
+  for (unsigned cells : {32u, 128u})
+    for (unsigned depth : {0u, 3u}) {
+      const PfRun coarse = runPf(q, 1.0, [&](PotentialField& pf) {
+        pf.setThetaCells(cells);
+        pf.setMaxRefinement(depth);
+      });
+      EXPECT_FALSE(coarse.planner->provedInfeasible()) << cells << " " << depth;
+      if (coarse.status == ob::PlannerStatus::EXACT_SOLUTION) expectValidPath(q, *coarse.path);
+    }
+}
+
+TEST(PotentialField, EveryPathPassesTheMotionValidatorOnRandomQueries) {
+  // koga1992's objects between random valid poses, others at their goals or initial poses.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(0.5, 19.5), y(0.5, 13.5), t(-kPi, kPi);
+  int solved = 0;
+  for (const char* object : {"OBJ_1", "OBJ_2", "OBJ_3"})
+    for (bool atGoal : {false, true}) {
+      auto q = test::makeObjectQuery("scenes/koga1992.yaml", object, atGoal);
+      for (int k = 0; k < 4; ++k) {
+        Pose2 a, b;
+        do a = {x(rng), y(rng), t(rng)}, setPose(q.start->get(), a);
+        while (!q.si->isValid(q.start->get()));
+        do b = {x(rng), y(rng), t(rng)}, setPose(q.goal->get(), b);
+        while (!q.si->isValid(q.goal->get()));
+        const PfRun run = runPf(q, 5.0);
+        if (run.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
+        ++solved;
+        expectValidPath(q, *run.path);
+      }
+    }
+  EXPECT_GE(solved, 12);
+}
+
+TEST(PotentialField, ReportsNotFoundWhenTheTerminationConditionFires) {
   const auto q = test::makeObjectQuery("tests/data/scenes/walled_goal.yaml", "puck");
-  const PfRun run = runPf(q, 1e-4);
+  const PfRun run = runPf(q, 1e-6);
   EXPECT_EQ(run.status, ob::PlannerStatus::TIMEOUT);
   EXPECT_FALSE(run.planner->provedInfeasible());
+  EXPECT_EQ(run.planner->answer(), PotentialFieldAnswer::NotFoundAtResolution);
+  EXPECT_TRUE(run.planner->counts().timeLimit);
 }
 
 TEST(PotentialField, RepeatedRunsGiveIdenticalPaths) {

@@ -38,6 +38,7 @@ class ObjectValidityChecker : public ompl::base::StateValidityChecker,
   bool isCollisionFree(const Pose2& pose) const;
 
   const RigidBodyWorkspace& rigidBodyWorkspace() const override { return workspaceView_; }
+  bool satisfiesConstraints(const Pose2& pose) const override;
   int object() const { return object_; }
   const std::vector<ObjectPlacement>& world() const { return world_; }
   std::uint64_t checkCount() const { return checks_.load(std::memory_order_relaxed); }

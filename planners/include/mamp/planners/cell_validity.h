@@ -16,8 +16,10 @@ namespace mamp::planners {
 
 class CellValidity {
  public:
-  CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si)
-      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.allocState()) {
+  /// `reference` gives the values the grid leaves out (a state of the query, e.g. its start).
+  CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si,
+               const ompl::base::State* reference)
+      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.cloneState(reference)) {
     if (const auto* ignoring =
             dynamic_cast<const IgnoredValues*>(si.getStateValidityChecker().get())) {
       const std::vector<bool> ignored = ignoring->ignoredValues();

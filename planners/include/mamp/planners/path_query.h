@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <ompl/base/PlannerStatus.h>
@@ -12,6 +13,7 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "mamp/planners/planner_spec.h"
+#include "mamp/planners/potential_field.h"
 
 namespace mamp::planners {
 
@@ -25,6 +27,9 @@ struct QueryOutcome {
   ompl::base::PlannerStatus status;
   bool solved = false;            // an exact solution was found
   bool provedInfeasible = false;  // the planner proved no solution exists (PotentialField)
+  /// PotentialField only: it neither solved nor proved within its time or refinement limit.
+  bool notFoundAtResolution = false;
+  std::optional<PotentialField::Counts> potentialField;  // what PotentialField did
   double seconds = 0.0;
   std::shared_ptr<ompl::geometric::PathGeometric> rawPath;
   std::shared_ptr<ompl::geometric::PathGeometric> path;  // simplified if asked, else the raw path
@@ -40,7 +45,8 @@ QueryOutcome solvePathQuery(const ompl::base::SpaceInformationPtr& si,
                             const ompl::base::State* start, const ompl::base::State* goal,
                             const PlannerSpec& spec, const QueryOptions& options);
 
-/// "solved", "proved infeasible (no path at the grid's resolution)", "timeout", ...
+/// "solved", "proved infeasible (no path exists)", "no path found at this resolution (time
+/// limit)", "timeout (no path found in the time limit)", ...
 std::string describeOutcome(const QueryOutcome& outcome);
 
 /// Deterministic shortcutting: from each kept state, jump to the farthest later state the motion

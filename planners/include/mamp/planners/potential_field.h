@@ -5,14 +5,23 @@
 //   Approach", IJRR 10(6), 1991.
 //
 // The state space is discretised into a grid (StateGrid). A potential U (GridPotential) is
-// precomputed from the goal; the search then expands grid cells from the start in order of U,
-// checking each neighbour with si_->isValid and si_->checkMotion from its parent, and ends with a
-// checked connection to the exact goal. When every reachable cell has been expanded without
-// reaching the goal, no solution exists at this resolution: it returns kInfeasibleStatus and
-// provedInfeasible() is true.
+// precomputed from the goal; the search expands cells from the start in order of U and ends with
+// a checked connection to the exact goal. Two searches, by what the validity checker tells:
+//  - a rigid body in SE(2) (the checker is a RigidBodyWorkspaceProvider): the grid is a certified
+//    configuration space (CertifiedCSpace: every cell FULL, EMPTY or MIXED, soundly, after
+//    Lozano-Perez's C-obstacle slices and Lengyel et al.'s rasterised C-space). EMPTY cells need no
+//    check, MIXED ones are checked, FULL ones are never entered; MIXED cells on the frontier are
+//    split (as in Zhu and Latombe's hierarchical decomposition) until a path, a proof or a limit.
+//    "Proved infeasible" means start and goal are disconnected through cells that are not FULL:
+//    then no path exists at any resolution.
+//  - anything else (arm spaces): every cell centre is checked with isValid and every move with
+//    checkMotion; values the checker ignores (the wrist) get no axis.
+// Otherwise the answer is "not found at this resolution" (status TIMEOUT: the planner's time or
+// refinement budget ran out).
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,12 +41,27 @@ constexpr auto kInfeasibleStatus = ompl::base::PlannerStatus::INFEASIBLE;
 constexpr auto kInfeasibleStatus = ompl::base::PlannerStatus::ABORT;
 #endif
 
+class CSpaceCache;
+class CertifiedCSpace;
+class CertifiedSearch;
+class CellValidity;
+class GridSearch;
+
+/// What the last solve concluded.
+enum class PotentialFieldAnswer {
+  None,                  // not run, or stopped before it started
+  Solved,                // a path, checked by the SpaceInformation
+  ProvedInfeasible,      // no path exists (certified space only)
+  NotFoundAtResolution,  // neither, within the time or refinement limit
+};
+
 class PotentialField : public ompl::base::Planner {
  public:
   explicit PotentialField(const ompl::base::SpaceInformationPtr& si);
   ~PotentialField() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  /// Forgets the last solve and drops the C-space cache, so that the next solve starts cold.
   void clear() override;
   void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
@@ -65,37 +89,57 @@ class PotentialField : public ompl::base::Planner {
   /// Try the straight motion from start to goal before building any potential.
   void setDirectConnection(bool tryIt) { directConnection_ = tryIt; }
   bool getDirectConnection() const { return directConnection_; }
+  /// Search a certified C-space when the checker describes a rigid body (else check every cell).
+  void setCertified(bool certified) { certified_ = certified; }
+  bool getCertified() const { return certified_; }
+  /// How many times a cell may be split in two along each axis (0 to 8).
+  void setMaxRefinement(unsigned levels);
+  unsigned getMaxRefinement() const { return maxRefinement_; }
 
   /// Overrides the potential `setup` would choose; it is kept across clear().
   void setPotential(GridPotentialPtr potential) { customPotential_ = std::move(potential); }
   const GridPotentialPtr& potential() const { return potential_; }
   const StateGrid* grid() const { return grid_.get(); }
+  /// The cache of C-space layers (CSpaceCache::shared() unless set); null keeps nothing.
+  void setCSpaceCache(std::shared_ptr<CSpaceCache> cache) { cache_ = std::move(cache); }
 
-  /// True when the last solve expanded every reachable cell without reaching the goal.
-  bool provedInfeasible() const { return provedInfeasible_; }
-  std::uint64_t expandedCells() const { return expanded_; }
-  /// Cells the search reached (its tree's vertices, as getPlannerData lists them).
-  std::uint64_t reachedCells() const { return reached_; }
-  std::uint64_t validityChecks() const { return validityChecks_; }
-  std::uint64_t motionChecks() const { return motionChecks_; }
-  /// Seconds spent preparing the potential in the last solve.
-  double potentialSeconds() const { return potentialSeconds_; }
+  PotentialFieldAnswer answer() const { return answer_; }
+  /// True when the last solve proved that no path exists.
+  bool provedInfeasible() const { return answer_ == PotentialFieldAnswer::ProvedInfeasible; }
+
+  /// What the last solve did, for reports and benchmarks.
+  struct Counts {
+    std::uint64_t expanded = 0;        // cells taken off the open list and entered
+    std::uint64_t reached = 0;         // cells entered (the search tree's vertices)
+    std::uint64_t validityChecks = 0;  // isValid calls on cells
+    std::uint64_t motionChecks = 0;    // checkMotion calls
+    std::uint64_t freeMoves = 0;       // moves between EMPTY cells needing no check
+    std::uint64_t splits = 0;          // cells split (certified space)
+    unsigned deepestLevel = 0;         // refinement level reached
+    bool certified = false;            // the certified search ran
+    bool timeLimit = false;            // stopped by the termination condition
+    std::uint64_t fullCells = 0, emptyCells = 0, mixedCells = 0;  // level-0 classes
+    unsigned layersBuilt = 0, layersReused = 0;                   // C-space layers
+    double cspaceSeconds = 0.0;     // building (or finding) the certified space
+    double potentialSeconds = 0.0;  // preparing the potential
+  };
+  const Counts& counts() const { return counts_; }
+  std::uint64_t expandedCells() const { return counts_.expanded; }
+  std::uint64_t reachedCells() const { return counts_.reached; }
+  std::uint64_t validityChecks() const { return counts_.validityChecks; }
+  std::uint64_t motionChecks() const { return counts_.motionChecks; }
+  double potentialSeconds() const { return counts_.potentialSeconds; }
 
  protected:
-  /// One entry of the open list: a cell and its potential, ties broken by insertion order.
-  struct OpenCell {
-    double potential;
-    std::uint64_t order;
-    std::size_t cell;
-    bool operator>(const OpenCell& other) const {
-      return potential != other.potential ? potential > other.potential : order > other.order;
-    }
-  };
-  static constexpr std::uint8_t kRootDirection = 0xff;
-
   GridPotentialPtr choosePotential() const;
-  ompl::base::PathPtr tracePath(std::size_t lastCell, const ompl::base::State* start,
-                                const ompl::base::State* goal) const;
+  std::vector<bool> valuesTheCheckerIgnores() const;
+  ompl::base::PlannerStatus solveCertified(const ompl::base::State* start,
+                                           const ompl::base::State* goal,
+                                           const ompl::base::PlannerTerminationCondition& ptc);
+  ompl::base::PlannerStatus solveOnGrid(const ompl::base::State* start,
+                                        const ompl::base::State* goal,
+                                        const ompl::base::PlannerTerminationCondition& ptc);
+  void addPath(const std::vector<ompl::base::State*>& states);
 
   GridResolution resolution_;
   std::string potentialName_{"auto"};
@@ -103,18 +147,20 @@ class PotentialField : public ompl::base::Planner {
   double epsilon_{0.1};
   unsigned bitmapCells_{256};
   bool directConnection_{true};
+  bool certified_{true};
+  unsigned maxRefinement_{5};
 
   GridPotentialPtr customPotential_;
   GridPotentialPtr potential_;
   std::unique_ptr<StateGrid> grid_;
-  std::vector<std::uint8_t> parentDirection_;  // per cell: the step that reached it; 0 = unseen
-  std::size_t startCell_ = StateGrid::kNoCell;
-  bool provedInfeasible_ = false;
-  std::uint64_t expanded_ = 0;
-  std::uint64_t reached_ = 0;
-  std::uint64_t validityChecks_ = 0;
-  std::uint64_t motionChecks_ = 0;
-  double potentialSeconds_ = 0.0;
+  std::shared_ptr<CSpaceCache> cache_;
+  // The last solve's search and what it searched, kept for getPlannerData.
+  std::unique_ptr<CertifiedCSpace> cspace_;
+  std::unique_ptr<CertifiedSearch> certifiedSearch_;
+  std::unique_ptr<CellValidity> validity_;
+  std::unique_ptr<GridSearch> gridSearch_;
+  PotentialFieldAnswer answer_ = PotentialFieldAnswer::None;
+  Counts counts_;
 };
 
 }  // namespace mamp::planners

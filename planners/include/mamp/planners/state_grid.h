@@ -1,6 +1,8 @@
 // A regular grid laid over an OMPL state space: SE(2) into x, y, theta cells, each SO(2) joint into
 // cells, each real-vector dimension into cells; angles wrap. The potential-field planner searches
 // it. Cells are numbered row-major; neighbours are the 2d cells one step away along one axis.
+// Values the validity checker ignores (an arm's wrist) may be left out: the grid then spans the
+// other values only, and a cell centre written into a state keeps the state's own ignored values.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +25,7 @@ struct GridAxis {
   double high = 0.0;
   unsigned cells = 1;
   bool wraps = false;
+  unsigned value = 0;  // index of the state's value (OMPL's copyToReals order) on this axis
 
   double cellWidth() const { return (high - low) / cells; }
 };
@@ -33,7 +36,9 @@ class StateGrid {
 
   /// Throws std::invalid_argument for spaces other than SE(2), SO(2), real vectors and their
   /// compounds.
-  StateGrid(const ompl::base::StateSpacePtr& space, const GridResolution& resolution);
+  /// `leaveOut`: one flag per value of a state (copyToReals order); flagged values get no axis.
+  StateGrid(const ompl::base::StateSpacePtr& space, const GridResolution& resolution,
+            const std::vector<bool>& leaveOut = {});
 
   std::size_t cellCount() const { return cellCount_; }
   unsigned dimension() const { return static_cast<unsigned>(axes_.size()); }
@@ -42,7 +47,7 @@ class StateGrid {
   unsigned directionCount() const { return 2 * dimension(); }
 
   std::size_t cellOf(const ompl::base::State* state) const;
-  /// Writes the centre of `cell` into `state`.
+  /// Writes the centre of `cell` into `state` (values left out keep what `state` holds).
   void cellCenter(std::size_t cell, ompl::base::State* state) const;
   /// The cell one step along `direction`, or kNoCell past a non-wrapping edge.
   std::size_t neighbour(std::size_t cell, unsigned direction) const;
@@ -64,6 +69,7 @@ class StateGrid {
 
   ompl::base::StateSpacePtr space_;
   std::vector<GridAxis> axes_;
+  bool leavesValuesOut_ = false;
   std::vector<std::size_t> strides_;
   std::size_t cellCount_ = 0;
   mutable std::vector<double> scratch_;  // reals of one state; the planner is single-threaded

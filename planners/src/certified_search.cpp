@@ -1,0 +1,355 @@
+#include "certified_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <optional>
+
+#include "mamp/core/object_space.h"
+#include "mamp/planners/cspace/passable_connectivity.h"
+
+namespace mamp::planners {
+
+namespace ob = ompl::base;
+
+namespace {
+
+/// Direction index of a level-0 step (dx, dy, dt), each in {-1, 0, 1}: 0..26, 13 being no step.
+unsigned directionOf(int dx, int dy, int dt) {
+  return static_cast<unsigned>((dx + 1) + 3 * (dy + 1) + 9 * (dt + 1));
+}
+
+int wrappedStep(std::uint32_t from, std::uint32_t to, std::uint32_t cells) {
+  if (to == from) return 0;
+  if (to == (from + 1) % cells) return 1;
+  return -1;
+}
+
+}  // namespace
+
+CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSpace& space,
+                                 const RigidBodyWorkspaceProvider& body,
+                                 const GridPotential& potential, unsigned maxLevel)
+    : si_(si),
+      space_(space),
+      body_(body),
+      potential_(potential),
+      maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
+      constrained_(body.rigidBodyWorkspace().hasConstraints),
+      tree_(space.grid()),
+      levelZeroFlags_(space.grid().levelZeroCount(), 0),
+      levelZeroParent_(space.grid().levelZeroCount(), kNoParent),
+      from_(si->allocState()),
+      to_(si->allocState()),
+      probe_(si->allocState()) {}
+
+CertifiedSearch::~CertifiedSearch() {
+  si_->freeState(from_);
+  si_->freeState(to_);
+  si_->freeState(probe_);
+}
+
+CellClass CertifiedSearch::classOf(const CellKey& leaf) const {
+  const CellClass c = leaf.level() == 0 ? space_.levelZeroClass(leaf.x(), leaf.y(), leaf.t())
+                                        : tree_.childClass(leaf);
+  // An untrusted classification (the start or goal leaf FULL) is never used to skip a cell.
+  return (!trusted_ && c == CellClass::Full) ? CellClass::Mixed : c;
+}
+
+std::uint8_t& CertifiedSearch::flags(const CellKey& leaf) {
+  if (leaf.level() == 0) return levelZeroFlags_[tree_.slot(leaf)];
+  return fine_[leaf].flags;
+}
+
+std::uint8_t CertifiedSearch::flagsOf(const CellKey& leaf) const {
+  if (leaf.level() == 0) return levelZeroFlags_[tree_.slot(leaf)];
+  const auto found = fine_.find(leaf);
+  return found == fine_.end() ? 0 : found->second.flags;
+}
+
+void CertifiedSearch::setParent(const CellKey& leaf, const CellKey& parent, bool fromRoot) {
+  if (leaf.level() != 0) {
+    LeafState& s = fine_[leaf];
+    s.parent = parent;
+    s.fromRoot = fromRoot;
+    return;
+  }
+  std::uint8_t& code = levelZeroParent_[tree_.slot(leaf)];
+  if (fromRoot) {
+    code = kRootParent;
+    return;
+  }
+  if (parent.level() == 0) {
+    const Se2CellGrid& g = space_.grid();
+    const int dx = wrappedStep(parent.x(), leaf.x(), g.cellsX + 1);
+    const int dy = wrappedStep(parent.y(), leaf.y(), g.cellsY + 1);
+    const int dt = wrappedStep(parent.t(), leaf.t(), g.cellsTheta);
+    code = static_cast<std::uint8_t>(directionOf(dx, dy, dt));
+    return;
+  }
+  code = kFarParent;
+  farParents_[leaf] = {0, parent, false};
+}
+
+bool CertifiedSearch::parentOf(const CellKey& leaf, CellKey& parent) const {
+  if (leaf.level() != 0) {
+    const LeafState& s = fine_.at(leaf);
+    parent = s.parent;
+    return !s.fromRoot;
+  }
+  const std::uint8_t code = levelZeroParent_[tree_.slot(leaf)];
+  if (code == kRootParent) return false;
+  if (code == kFarParent) {
+    parent = farParents_.at(leaf).parent;
+    return true;
+  }
+  const Se2CellGrid& g = space_.grid();
+  const int dx = static_cast<int>(code % 3) - 1, dy = static_cast<int>((code / 3) % 3) - 1,
+            dt = static_cast<int>(code / 9) - 1;
+  const int cells = static_cast<int>(g.cellsTheta);
+  parent =
+      CellKey::make(0, static_cast<std::uint32_t>(static_cast<int>(leaf.x()) - dx),
+                    static_cast<std::uint32_t>(static_cast<int>(leaf.y()) - dy),
+                    static_cast<std::uint32_t>((static_cast<int>(leaf.t()) - dt + cells) % cells));
+  return true;
+}
+
+Pose2 CertifiedSearch::poseOf(const CellKey& leaf, bool root) const {
+  return root ? startPose_ : space_.grid().centre(leaf);
+}
+
+bool CertifiedSearch::centreValid(const CellKey& leaf) {
+  std::uint8_t& f = flags(leaf);
+  if (!(f & kChecked)) {
+    bool valid;
+    const Pose2 centre = space_.grid().centre(leaf);
+    if (classOf(leaf) == CellClass::Empty) {
+      valid = !constrained_ || body_.satisfiesConstraints(centre);
+    } else {
+      setPose(probe_, centre);
+      ++counts_.validityChecks;
+      valid = si_->isValid(probe_);
+    }
+    f |= kChecked | (valid ? kValid : 0);
+  }
+  return f & kValid;
+}
+
+bool CertifiedSearch::motionValid(const OpenEntry& e) {
+  // Both EMPTY and of one size: the straight move between their centres stays in their union.
+  if (!e.fromRoot && !constrained_ && e.parent.level() == e.cell.level() &&
+      classOf(e.parent) == CellClass::Empty && classOf(e.cell) == CellClass::Empty) {
+    ++counts_.freeMoves;
+    return true;
+  }
+  setPose(from_, poseOf(e.parent, e.fromRoot));
+  setPose(to_, space_.grid().centre(e.cell));
+  ++counts_.motionChecks;
+  return si_->checkMotion(from_, to_);
+}
+
+void CertifiedSearch::push(const CellKey& cell, const CellKey& parent, bool fromRoot) {
+  const CellClass c = classOf(cell);
+  if (c == CellClass::Full) return;
+  std::uint8_t& f = flags(cell);
+  if (f & kReached) return;
+  const bool free = !fromRoot && !constrained_ && c == CellClass::Empty &&
+                    parent.level() == cell.level() && classOf(parent) == CellClass::Empty;
+  if (free) {
+    if (f & kQueued) return;
+    f |= kQueued;
+  }
+  setPose(probe_, space_.grid().centre(cell));
+  double u = potential_.value(space_.grid().levelZeroIndex(cell), probe_);
+  if (!std::isfinite(u)) {
+    // A potential may rule out a leaf next to the goal's whose straight move to the goal is free.
+    if (!tree_.touch(cell, goalLeaf_)) return;
+    u = 0.0;
+  }
+  open_.push_back({u, c == CellClass::Empty ? 0u : 1u, order_++, cell, parent, fromRoot});
+  std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+}
+
+bool CertifiedSearch::tryGoal(const CellKey& leaf, bool root) {
+  if (leaf != goalLeaf_ && !tree_.touch(leaf, goalLeaf_)) return false;
+  setPose(from_, poseOf(leaf, root));
+  ++counts_.motionChecks;
+  return si_->checkMotion(from_, goalState_);
+}
+
+void CertifiedSearch::expand(const CellKey& leaf, bool root) {
+  tree_.forEachNeighbour(leaf, [&](const CellKey& n) { push(n, leaf, root); });
+}
+
+void CertifiedSearch::tracePath(const CellKey& last, bool lastIsRoot) {
+  std::vector<Pose2> reversed{goalPose_};
+  CellKey cell = last;
+  bool root = lastIsRoot;
+  while (!root) {
+    reversed.push_back(space_.grid().centre(cell));
+    CellKey parent;
+    root = !parentOf(cell, parent);
+    cell = parent;
+  }
+  reversed.push_back(startPose_);
+  path_.assign(reversed.rbegin(), reversed.rend());
+}
+
+bool CertifiedSearch::refineFrontier(const ob::PlannerTerminationCondition& ptc, double below) {
+  // The refused leaves nearest the goal (by potential) first, a few per round, so refinement
+  // goes deep where the search is stuck instead of wide along the whole boundary.
+  constexpr std::size_t kSplitsPerRound = 32;
+  std::vector<CellKey> frontier;
+  while (!refused_.empty() && frontier.size() < kSplitsPerRound &&
+         refused_.front().potential < below) {
+    std::pop_heap(refused_.begin(), refused_.end(), std::greater<Refused>());
+    const CellKey leaf = refused_.back().cell;
+    refused_.pop_back();
+    if (leaf.level() >= maxLevel_ || !tree_.isLeaf(leaf) || (flagsOf(leaf) & kReached)) continue;
+    if (classOf(leaf) != CellClass::Mixed) continue;
+    if (std::find(frontier.begin(), frontier.end(), leaf) == frontier.end())
+      frontier.push_back(leaf);
+  }
+  if (frontier.empty()) return false;
+  std::vector<CellKey> children;
+  for (const CellKey& leaf : frontier) {
+    if (ptc) return true;
+    std::array<CellClass, 8> classes;
+    for (unsigned c = 0; c < 8; ++c) classes[c] = space_.classify(leaf.child(c));
+    tree_.split(leaf, classes);
+    ++counts_.splits;
+    if (leaf.level() == 0)
+      levelZeroFlags_[tree_.slot(leaf)] = 0;
+    else
+      fine_.erase(leaf);
+    counts_.deepestLevel = std::max(counts_.deepestLevel, leaf.level() + 1);
+    for (unsigned c = 0; c < 8; ++c) children.push_back(leaf.child(c));
+  }
+  goalLeaf_ = tree_.leafOf(goalPose_);
+  // New leaves are entered from the leaves already reached that touch them.
+  for (const CellKey& child : children) {
+    if (!tree_.isLeaf(child) || classOf(child) == CellClass::Full) continue;
+    tree_.forEachNeighbour(child, [&](const CellKey& n) {
+      if (flagsOf(n) & kReached) push(child, n, n == startLeaf_);
+    });
+  }
+  return true;
+}
+
+std::optional<SearchAnswer> CertifiedSearch::begin(const ob::State* start, const ob::State* goal,
+                                                   const ob::PlannerTerminationCondition& ptc) {
+  startPose_ = mamp::poseOf(start);
+  goalPose_ = mamp::poseOf(goal);
+  goalState_ = goal;
+  startLeaf_ = tree_.leafOf(startPose_);
+  goalLeaf_ = tree_.leafOf(goalPose_);
+  // A valid start or goal inside a FULL cell would contradict the classification's soundness.
+  trusted_ =
+      space_.levelZeroClass(startLeaf_.x(), startLeaf_.y(), startLeaf_.t()) != CellClass::Full &&
+      space_.levelZeroClass(goalLeaf_.x(), goalLeaf_.y(), goalLeaf_.t()) != CellClass::Full;
+  if (!trusted_) {
+    OMPL_ERROR(
+        "PotentialField: the valid start or goal lies in a cell classified FULL; proofs "
+        "are off for this query");
+    return std::nullopt;
+  }
+  ++counts_.proofs;
+  const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
+  if (c == Connectivity::Disconnected) return SearchAnswer::ProvedInfeasible;
+  if (c == Connectivity::Interrupted) return SearchAnswer::TimeLimit;
+  return std::nullopt;
+}
+
+SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
+  flags(startLeaf_) |= kReached | kChecked | kValid;
+  setParent(startLeaf_, startLeaf_, true);
+  counts_.reached = 1;
+  ++counts_.expanded;
+  if (tryGoal(startLeaf_, true)) {
+    tracePath(startLeaf_, true);
+    return SearchAnswer::Solved;
+  }
+  expand(startLeaf_, true);
+
+  unsigned nextProofRound = 1;
+  std::uint64_t pops = 0;
+  for (;;) {
+    while (!open_.empty()) {
+      if ((++pops & 63u) == 0 && ptc) return SearchAnswer::TimeLimit;
+      // A refused leaf closer to the goal than anything open: the search is about to climb out
+      // of a well of the potential, so look finer where it was refused, as long as splitting
+      // (eight classifications a split) has cost no more than expanding.
+      if (!refused_.empty() && refused_.front().potential < open_.front().potential &&
+          8 * (counts_.splits + 1) <= counts_.expanded &&
+          refineFrontier(ptc, open_.front().potential)) {
+        ++counts_.rounds;
+        continue;
+      }
+      std::pop_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+      const OpenEntry entry = open_.back();
+      open_.pop_back();
+      if (!tree_.isLeaf(entry.cell) || (flagsOf(entry.cell) & kReached)) continue;
+      if (!centreValid(entry.cell) || !motionValid(entry)) {
+        flags(entry.cell) |= kRejected;
+        flags(entry.cell) &= static_cast<std::uint8_t>(~kQueued);
+        if (classOf(entry.cell) == CellClass::Mixed) {
+          refused_.push_back({entry.potential, entry.order, entry.cell});
+          std::push_heap(refused_.begin(), refused_.end(), std::greater<Refused>());
+        }
+        continue;
+      }
+      flags(entry.cell) |= kReached;
+      setParent(entry.cell, entry.parent, entry.fromRoot);
+      ++counts_.reached;
+      ++counts_.expanded;
+      if (tryGoal(entry.cell, false)) {
+        tracePath(entry.cell, false);
+        return SearchAnswer::Solved;
+      }
+      expand(entry.cell, false);
+    }
+    // The open list ran dry. With splits since the start, connectivity may have changed.
+    if (trusted_ && counts_.splits > 0 && counts_.rounds + 1 >= nextProofRound) {
+      nextProofRound = 2 * (counts_.rounds + 1);
+      ++counts_.proofs;
+      const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
+      if (c == Connectivity::Disconnected) return SearchAnswer::ProvedInfeasible;
+      if (c == Connectivity::Interrupted) return SearchAnswer::TimeLimit;
+    }
+    if (ptc) return SearchAnswer::TimeLimit;
+    const bool refined = refineFrontier(ptc, std::numeric_limits<double>::infinity());
+    ++counts_.rounds;
+    if (!refined) {
+      // Nothing left to refine: a last look for a proof with every split made.
+      if (trusted_ && counts_.splits > 0) {
+        ++counts_.proofs;
+        const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
+        if (c == Connectivity::Disconnected) return SearchAnswer::ProvedInfeasible;
+        if (c == Connectivity::Interrupted) return SearchAnswer::TimeLimit;
+      }
+      return SearchAnswer::DepthLimit;
+    }
+  }
+}
+
+void CertifiedSearch::forEachTreeEdge(
+    const std::function<void(const Pose2&, const Pose2&)>& edge) const {
+  auto visit = [&](const CellKey& leaf) {
+    if (!(flagsOf(leaf) & kReached) || leaf == startLeaf_) return;
+    CellKey parent;
+    const bool fromCell = parentOf(leaf, parent);
+    edge(poseOf(parent, !fromCell), space_.grid().centre(leaf));
+  };
+  const Se2CellGrid& g = space_.grid();
+  for (std::uint32_t t = 0; t < g.cellsTheta; ++t)
+    for (std::uint32_t y = 0; y < g.cellsY; ++y)
+      for (std::uint32_t x = 0; x < g.cellsX; ++x) {
+        const CellKey key = CellKey::make(0, x, y, t);
+        if (tree_.isLeaf(key)) visit(key);
+      }
+  for (const auto& [leaf, state] : fine_)
+    if (tree_.isLeaf(leaf)) visit(leaf);
+}
+
+}  // namespace mamp::planners

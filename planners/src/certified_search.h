@@ -1,0 +1,138 @@
+// The potential-field planner's search on a certified SE(2) configuration space (internal to
+// PotentialField). Best-first on the potential U over the leaves of a CellTree, 26-connected:
+// EMPTY leaves need no collision check (a move between the centres of two touching EMPTY leaves of
+// one size stays inside them), MIXED ones are checked with the SpaceInformation when they come off
+// the open list, FULL ones are never entered. When the open list runs dry it asks whether the
+// start and goal are still connected through leaves that are not FULL: if not, no path exists;
+// if so, it splits the MIXED leaves it was refused at (the frontier) and goes on, until it finds
+// a path, a proof, or its time or depth limit.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include "mamp/core/rigid_body_workspace.h"
+#include "mamp/planners/cspace/cell_tree.h"
+#include "mamp/planners/grid_potential.h"
+
+namespace mamp::planners {
+
+enum class SearchAnswer { Solved, ProvedInfeasible, TimeLimit, DepthLimit };
+
+struct SearchCounts {
+  std::uint64_t expanded = 0;        // leaves taken off the open list and entered
+  std::uint64_t reached = 0;         // leaves entered (the search tree's vertices)
+  std::uint64_t validityChecks = 0;  // SpaceInformation::isValid calls on MIXED centres
+  std::uint64_t motionChecks = 0;    // SpaceInformation::checkMotion calls
+  std::uint64_t freeMoves = 0;       // moves between EMPTY leaves taken without a check
+  std::uint64_t splits = 0;          // leaves split into eight
+  unsigned rounds = 0;               // refinement rounds
+  unsigned proofs = 0;               // connectivity tests run
+  unsigned deepestLevel = 0;
+};
+
+class CertifiedSearch {
+ public:
+  CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
+                  const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
+                  unsigned maxLevel);
+  ~CertifiedSearch();
+  CertifiedSearch(const CertifiedSearch&) = delete;
+  CertifiedSearch& operator=(const CertifiedSearch&) = delete;
+
+  /// Places start and goal and tries the proof on the level-0 cells, before any potential is
+  /// needed: an answer when that settles the query.
+  std::optional<SearchAnswer> begin(const ompl::base::State* start, const ompl::base::State* goal,
+                                    const ompl::base::PlannerTerminationCondition& ptc);
+  /// The search, after begin() and once the potential is prepared.
+  SearchAnswer run(const ompl::base::PlannerTerminationCondition& ptc);
+
+  /// The poses of the path found (start and goal included).
+  const std::vector<Pose2>& path() const { return path_; }
+  const SearchCounts& counts() const { return counts_; }
+  const CellTree& tree() const { return tree_; }
+  const Pose2& startPose() const { return startPose_; }
+  /// Calls `edge(from, to)` for every move of the search tree (from the start for its root).
+  void forEachTreeEdge(const std::function<void(const Pose2&, const Pose2&)>& edge) const;
+
+ private:
+  enum Flag : std::uint8_t {
+    kReached = 1,
+    kQueued = 2,   // pushed for a move that needs no check: never pushed twice
+    kChecked = 4,  // the centre's validity is known
+    kValid = 8,
+    kRejected = 16,  // refused at least once and not entered
+  };
+  static constexpr std::uint8_t kNoParent = 0, kRootParent = 0xff, kFarParent = 0xfe;
+  struct LeafState {
+    std::uint8_t flags = 0;
+    CellKey parent;
+    bool fromRoot = false;
+  };
+  struct OpenEntry {
+    double potential;
+    std::uint32_t rank;  // EMPTY before MIXED at equal potential
+    std::uint64_t order;
+    CellKey cell;
+    CellKey parent;
+    bool fromRoot;
+    bool operator>(const OpenEntry& o) const {
+      if (potential != o.potential) return potential > o.potential;
+      if (rank != o.rank) return rank > o.rank;
+      return order > o.order;
+    }
+  };
+
+  CellClass classOf(const CellKey& leaf) const;
+  std::uint8_t& flags(const CellKey& leaf);
+  std::uint8_t flagsOf(const CellKey& leaf) const;
+  void setParent(const CellKey& leaf, const CellKey& parent, bool fromRoot);
+  bool parentOf(const CellKey& leaf, CellKey& parent) const;  // false for the root
+  Pose2 poseOf(const CellKey& leaf, bool root) const;
+  bool centreValid(const CellKey& leaf);
+  bool motionValid(const OpenEntry& entry);
+  void push(const CellKey& cell, const CellKey& parent, bool fromRoot);
+  void expand(const CellKey& leaf, bool root);
+  bool tryGoal(const CellKey& leaf, bool root);
+  /// Splits refused leaves of lowest potential, below `below`; false when none was split.
+  bool refineFrontier(const ompl::base::PlannerTerminationCondition& ptc, double below);
+  void tracePath(const CellKey& last, bool lastIsRoot);
+
+  const ompl::base::SpaceInformationPtr& si_;
+  CertifiedCSpace& space_;
+  const RigidBodyWorkspaceProvider& body_;
+  const GridPotential& potential_;
+  unsigned maxLevel_;
+  bool constrained_;
+  CellTree tree_;
+  std::vector<std::uint8_t> levelZeroFlags_;
+  std::vector<std::uint8_t> levelZeroParent_;  // direction 0..26 from its parent, or a marker
+  std::unordered_map<CellKey, LeafState, CellKeyHash> fine_;        // leaves below level 0
+  std::unordered_map<CellKey, LeafState, CellKeyHash> farParents_;  // level-0 leaves, other parents
+  std::vector<OpenEntry> open_;  // a binary heap (std::push_heap with greater)
+  struct Refused {
+    double potential;
+    std::uint64_t order;
+    CellKey cell;
+    bool operator>(const Refused& o) const {
+      return potential != o.potential ? potential > o.potential : order > o.order;
+    }
+  };
+  std::vector<Refused> refused_;  // a heap of MIXED leaves refused, lowest potential on top
+  std::uint64_t order_ = 0;
+  Pose2 startPose_, goalPose_;
+  CellKey startLeaf_, goalLeaf_;
+  bool trusted_ = true;  // the start and goal leaves are not FULL, as soundness demands
+  ompl::base::State *from_, *to_, *probe_;
+  const ompl::base::State* goalState_ = nullptr;
+  std::vector<Pose2> path_;
+  SearchCounts counts_;
+};
+
+}  // namespace mamp::planners

@@ -1,0 +1,81 @@
+#include "grid_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace mamp::planners {
+
+namespace ob = ompl::base;
+
+GridSearch::GridSearch(const ob::SpaceInformationPtr& si, const StateGrid& grid,
+                       const GridPotential& potential, CellValidity& validity)
+    : si_(si), grid_(grid), potential_(potential), validity_(validity) {}
+
+GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal,
+                                   const ob::PlannerTerminationCondition& ptc) {
+  // Scratch states start as copies of the start: values the grid leaves out keep its values.
+  struct Scratch {
+    const ob::SpaceInformationPtr& si;
+    ob::State *current, *next;
+    Scratch(const ob::SpaceInformationPtr& s, const ob::State* start)
+        : si(s), current(s->cloneState(start)), next(s->cloneState(start)) {}
+    ~Scratch() {
+      si->freeState(current);
+      si->freeState(next);
+    }
+  } scratch(si_, start);
+
+  parentDirection_.assign(grid_.cellCount(), 0);
+  const std::size_t goalCell = grid_.cellOf(goal);
+  startCell_ = grid_.cellOf(start);
+  parentDirection_[startCell_] = kRoot;
+  reached_ = 1;
+
+  std::vector<OpenCell> storage;
+  storage.reserve(1u << 12);
+  std::priority_queue<OpenCell, std::vector<OpenCell>, std::greater<OpenCell>> open(
+      std::greater<OpenCell>(), std::move(storage));
+  std::uint64_t order = 0;
+  open.push({potential_.value(startCell_, start), order++, startCell_});
+
+  while (!open.empty()) {
+    if ((expanded_ & 63u) == 0 && ptc) return Answer::TimeLimit;
+    const std::size_t cell = open.top().cell;
+    open.pop();
+    ++expanded_;
+    const ob::State* current = start;
+    if (cell != startCell_) {
+      grid_.cellCenter(cell, scratch.current);
+      current = scratch.current;
+    }
+    if (grid_.adjacentOrSame(cell, goalCell)) {
+      ++motionChecks_;
+      if (si_->checkMotion(current, goal)) {
+        for (std::size_t c = cell; c != startCell_;
+             c = grid_.neighbour(c, StateGrid::opposite(parentDirection_[c] - 1u)))
+          pathCells_.push_back(c);
+        pathCells_.push_back(startCell_);
+        std::reverse(pathCells_.begin(), pathCells_.end());
+        return Answer::Solved;
+      }
+    }
+    for (unsigned d = 0; d < grid_.directionCount(); ++d) {
+      const std::size_t n = grid_.neighbour(cell, d);
+      if (n == StateGrid::kNoCell || parentDirection_[n] != 0 || !validity_.valid(n)) continue;
+      grid_.cellCenter(n, scratch.next);
+      ++motionChecks_;
+      if (!si_->checkMotion(current, scratch.next)) continue;  // another parent may still reach n
+      parentDirection_[n] = static_cast<std::uint8_t>(d + 1);
+      ++reached_;
+      double u = potential_.value(n, scratch.next);
+      // A potential may rule out a cell next to the goal cell (a wavefront only steps along one
+      // axis), yet the straight connection to the goal from it may be free: keep such cells.
+      if (!std::isfinite(u) && grid_.adjacentOrSame(n, goalCell)) u = 0.0;
+      if (std::isfinite(u)) open.push({u, order++, n});
+    }
+  }
+  return Answer::Exhausted;
+}
+
+}  // namespace mamp::planners

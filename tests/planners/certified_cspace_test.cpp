@@ -1,0 +1,235 @@
+// The certified C-space against the validity checker it certifies: on random worlds (convex and
+// non-convex obstacles, objects held still, bodies of several shapes, grids of several sizes),
+// no configuration inside a FULL cell is valid and none inside an EMPTY cell is invalid, at level
+// 0 and in refined cells, at the cells' interiors and on their boundaries and corners.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <ompl/base/ScopedState.h>
+
+#include "mamp/core/exact_geometry.h"
+#include "mamp/core/planning_spaces.h"
+#include "mamp/planners/cspace/certified_cspace.h"
+
+namespace mamp::planners {
+namespace {
+
+namespace ob = ompl::base;
+
+Polygon randomConvex(std::mt19937& rng, const Vec2& centre, double size) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int sides = 3 + static_cast<int>(unit(rng) * 5);
+  const double rx = size * (0.3 + unit(rng)), ry = size * (0.3 + unit(rng));
+  const double turn = kTwoPi * unit(rng);
+  std::vector<double> angles;
+  for (int i = 0; i < sides; ++i) angles.push_back(kTwoPi * unit(rng));
+  std::sort(angles.begin(), angles.end());
+  Polygon polygon;
+  for (double a : angles)
+    polygon.vertices.push_back(centre + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), turn));
+  return polygon;
+}
+
+Polygon lShape(const Vec2& at, double w, double h, double t, double turn) {
+  Polygon p{{{0, 0}, {w, 0}, {w, t}, {t, t}, {t, h}, {0, h}}};
+  for (auto& v : p.vertices) v = at + rotate(v - Vec2(w / 3, h / 3), turn);
+  return p;
+}
+
+Polygon randomBody(std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  switch (static_cast<int>(unit(rng) * 4)) {
+    case 0: {  // a long bar, as in the slot scene
+      const double l = 1.0 + 3.0 * unit(rng), w = 0.2 + 0.6 * unit(rng);
+      return Polygon{{{-l / 2, -w / 2}, {l / 2, -w / 2}, {l / 2, w / 2}, {-l / 2, w / 2}}};
+    }
+    case 1:  // an L whose origin lies off its centroid
+      return lShape({0.2, -0.1}, 1.0 + unit(rng), 0.8 + unit(rng), 0.3, 0.0);
+    case 2:
+      return randomConvex(rng, {0.3 * unit(rng), 0.0}, 0.5 + 0.5 * unit(rng));
+    default: {  // a U (three convex pieces)
+      const double s = 0.6 + 0.6 * unit(rng);
+      return Polygon{{{-s, -s},
+                      {s, -s},
+                      {s, s},
+                      {0.5 * s, s},
+                      {0.5 * s, -0.4 * s},
+                      {-0.5 * s, -0.4 * s},
+                      {-0.5 * s, s},
+                      {-s, s}}};
+    }
+  }
+}
+
+struct RandomWorld {
+  SceneGeometryPtr geometry;
+  std::vector<ObjectPlacement> held;
+};
+
+RandomWorld randomWorld(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.name = "certified_" + std::to_string(seed);
+  scene.workspace = {{0, 0}, {16 + 8 * unit(rng), 10 + 6 * unit(rng)}};
+  const Vec2 size = scene.workspace.max;
+  const int obstacles = 3 + static_cast<int>(unit(rng) * 8);
+  for (int i = 0; i < obstacles; ++i) {
+    const Vec2 at(size.x() * unit(rng), size.y() * unit(rng));
+    Polygon p = unit(rng) < 0.3 ? lShape(at, 1 + 3 * unit(rng), 1 + 3 * unit(rng),
+                                         0.2 + 0.5 * unit(rng), kTwoPi * unit(rng))
+                                : randomConvex(rng, at, 0.3 + 1.5 * unit(rng));
+    if (exact::polygonDefect(p)) continue;
+    scene.obstacles.push_back({"o" + std::to_string(i), p});
+  }
+  MovableObject body;
+  body.name = "BODY";
+  body.polygon = randomBody(rng);
+  body.grasps = {{0, 0}};
+  scene.objects.push_back(body);
+  RandomWorld world;
+  const int others = static_cast<int>(unit(rng) * 3);
+  for (int i = 0; i < others; ++i) {
+    MovableObject other;
+    other.name = "HELD_" + std::to_string(i);
+    other.polygon = randomBody(rng);
+    other.grasps = {{0, 0}};
+    scene.objects.push_back(other);
+    world.held.push_back({i + 1, {size.x() * unit(rng), size.y() * unit(rng), kTwoPi * unit(rng)}});
+  }
+  const double clearance = unit(rng) < 0.5 ? -1.0 : 0.02 + 0.1 * unit(rng);
+  world.geometry = std::make_shared<const SceneGeometry>(scene, clearance);
+  return world;
+}
+
+/// A configuration inside the closed cell: each coordinate uniform, or on a face of the cell.
+Pose2 sampleInCell(std::mt19937& rng, const Se2CellGrid& grid, const CellKey& key) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const CellShape shape = grid.shape(key);
+  const Pose2 c = grid.centre(key);
+  auto coordinate = [&](double centre, double half) {
+    const double u = unit(rng);
+    if (u < 0.15) return centre - half;
+    if (u < 0.30) return centre + half;
+    return centre + half * (2.0 * unit(rng) - 1.0);
+  };
+  const double u = unit(rng);
+  const double theta = u < 0.15   ? shape.thetaLow
+                       : u < 0.30 ? shape.thetaHigh
+                                  : shape.thetaLow + (shape.thetaHigh - shape.thetaLow) * unit(rng);
+  return {coordinate(c.x, shape.halfX), coordinate(c.y, shape.halfY), theta};
+}
+
+TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfiguration) {
+  std::uint64_t fullSamples = 0, emptySamples = 0, mixedSamples = 0, refinedSamples = 0;
+  for (unsigned seed = 1; seed <= 50; ++seed) {
+    const RandomWorld world = randomWorld(seed);
+    auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
+    const auto* checker =
+        dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get());
+    ASSERT_NE(checker, nullptr);
+    std::mt19937 rng(1000 + seed);
+    std::uniform_int_distribution<unsigned> positions(24, 96), thetas(8, 48);
+    const Se2CellGrid grid =
+        se2CellGrid(world.geometry->scene().workspace, positions(rng), thetas(rng));
+    CertifiedCSpace space(checker->rigidBodyWorkspace(), grid, nullptr);
+    std::uniform_int_distribution<std::uint32_t> cx(0, grid.cellsX - 1), cy(0, grid.cellsY - 1),
+        ct(0, grid.cellsTheta - 1);
+    std::uniform_int_distribution<unsigned> levels(0, 3);
+    ob::ScopedState<> state(si);
+    // 400 cells, each at its eight corners (where a cell's extremes are) and two inner points:
+    // 4000 configurations per world.
+    for (int k = 0; k < 400; ++k) {
+      CellKey key = CellKey::make(0, cx(rng), cy(rng), ct(rng));
+      const unsigned level = levels(rng);
+      for (unsigned l = 0; l < level; ++l) key = key.child(static_cast<unsigned>(rng() % 8));
+      const CellClass c = space.classify(key);
+      const CellShape shape = grid.shape(key);
+      const Pose2 centre = grid.centre(key);
+      for (int sample = 0; sample < 10; ++sample) {
+        const Pose2 pose = sample < 8
+                               ? Pose2{centre.x + ((sample & 1) ? shape.halfX : -shape.halfX),
+                                       centre.y + ((sample & 2) ? shape.halfY : -shape.halfY),
+                                       (sample & 4) ? shape.thetaHigh : shape.thetaLow}
+                               : sampleInCell(rng, grid, key);
+        setPose(state.get(), pose);
+        const bool valid = si->isValid(state.get());
+        if (level > 0) ++refinedSamples;
+        if (c == CellClass::Full) {
+          ++fullSamples;
+          EXPECT_FALSE(valid) << "seed " << seed << ": valid pose (" << pose.x << ", " << pose.y
+                              << ", " << pose.theta << ") in a FULL cell of level " << level;
+        } else if (c == CellClass::Empty) {
+          ++emptySamples;
+          EXPECT_TRUE(valid) << "seed " << seed << ": invalid pose (" << pose.x << ", " << pose.y
+                             << ", " << pose.theta << ") in an EMPTY cell of level " << level;
+        } else {
+          ++mixedSamples;
+        }
+      }
+    }
+  }
+  // The property says something only if every class was sampled often.
+  EXPECT_GT(fullSamples, 20000u);
+  EXPECT_GT(emptySamples, 20000u);
+  EXPECT_GT(mixedSamples, 5000u);
+  EXPECT_GT(refinedSamples, 100000u);
+}
+
+TEST(CertifiedCSpaceProperty, MixedCellsAreFewAwayFromObstacleBoundaries) {
+  // Soundness alone is easy (everything MIXED); the classes must also be tight: in an empty
+  // workspace the only MIXED cells lie within a cell or two of its walls.
+  Scene scene;
+  scene.workspace = {{0, 0}, {20, 20}};
+  MovableObject body;
+  body.name = "BODY";
+  body.polygon = Polygon{{{-1, -0.5}, {1, -0.5}, {1, 0.5}, {-1, 0.5}}};
+  body.grasps = {{0, 0}};
+  scene.objects.push_back(body);
+  auto geometry = std::make_shared<const SceneGeometry>(scene);
+  auto si = makeObjectSpaceInformation(geometry, 0, {}, {});
+  const auto* checker =
+      dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get());
+  const Se2CellGrid grid = se2CellGrid(scene.workspace, 128, 64);
+  CertifiedCSpace space(checker->rigidBodyWorkspace(), grid, nullptr);
+  EXPECT_EQ(space.stats().emptyCells + space.stats().mixedCells + space.stats().fullCells,
+            grid.levelZeroCount());
+  // A cell whose centre is 2 body radii plus 2 cells from every wall is EMPTY.
+  const double keep = 2 * 1.2 + 2 * grid.cellX;
+  for (std::uint32_t t = 0; t < grid.cellsTheta; t += 7)
+    for (std::uint32_t y = 0; y < grid.cellsY; y += 3)
+      for (std::uint32_t x = 0; x < grid.cellsX; x += 3) {
+        const Pose2 c = grid.centre(CellKey::make(0, x, y, t));
+        if (c.x > keep && c.x < 20 - keep && c.y > keep && c.y < 20 - keep) {
+          EXPECT_EQ(space.levelZeroClass(x, y, t), CellClass::Empty) << x << " " << y << " " << t;
+        }
+      }
+}
+
+TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
+  const RandomWorld world = randomWorld(7);
+  auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
+  const auto& workspace =
+      dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get())
+          ->rigidBodyWorkspace();
+  const Se2CellGrid grid = se2CellGrid(world.geometry->scene().workspace, 64, 32);
+  auto cache = std::make_shared<CSpaceCache>();
+  CertifiedCSpace cold(workspace, grid, cache);
+  CertifiedCSpace warm(workspace, grid, cache);
+  CertifiedCSpace uncached(workspace, grid, nullptr);
+  EXPECT_EQ(cold.stats().layersBuilt, 1u + world.held.size());
+  EXPECT_EQ(warm.stats().layersBuilt, 0u);
+  EXPECT_EQ(warm.stats().layersReused, 1u + world.held.size());
+  EXPECT_EQ(warm.passableRows(), uncached.passableRows());
+  for (std::uint32_t t = 0; t < grid.cellsTheta; ++t)
+    for (std::uint32_t y = 0; y < grid.cellsY; ++y)
+      for (std::uint32_t x = 0; x < grid.cellsX; ++x)
+        ASSERT_EQ(warm.levelZeroClass(x, y, t), uncached.levelZeroClass(x, y, t));
+  cache->clear();
+  CertifiedCSpace again(workspace, grid, cache);
+  EXPECT_EQ(again.stats().layersBuilt, 1u + world.held.size());
+}
+
+}  // namespace
+}  // namespace mamp::planners
