@@ -57,10 +57,16 @@ class PlanCommand : public Command {
       return kCheckFailed;
     }
     printCounts(result);
-    if (result.outcome == PipelineResult::Outcome::NoPlan) {
-      std::cout << "no plan: every manipulation sequence fails\n";
+    if (result.outcome == PipelineResult::Outcome::NoPlanExists ||
+        result.outcome == PipelineResult::Outcome::NoPlanFound) {
+      const bool exists = result.outcome == PipelineResult::Outcome::NoPlanExists;
+      std::cout << (exists ? "no plan exists: every manipulation sequence fails at a step proved "
+                             "infeasible\n"
+                           : "no plan found: every manipulation sequence fails, but not every "
+                             "failure is proved (a plan may exist)\n");
       for (const auto& r : result.rejections) {
-        std::cout << "  " << r.sequences << (r.sequences == 1 ? " sequence " : " sequences ");
+        std::cout << "  " << (r.proved ? "[proved]    " : "[not found] ") << r.sequences
+                  << (r.sequences == 1 ? " sequence " : " sequences ");
         if (!r.suffix.empty()) {
           std::cout << "ending ";
           for (std::size_t i = 0; i < r.suffix.size(); ++i)
@@ -70,7 +76,7 @@ class PlanCommand : public Command {
         std::cout << "fail at " << toString(r.stage) << ": "
                   << pipeline.describeStep(r.object, r.atGoal) << ": " << r.reason << "\n";
       }
-      return kNoPlan;
+      return exists ? kNoPlan : kNoPlanFound;
     }
 
     const Plan& plan = *result.plan;

@@ -154,8 +154,11 @@ json ViewerSession::plan(const json& request) {
     case PipelineResult::Outcome::CheckFailed:
       answer["outcome"] = "check_failed";
       break;
-    case PipelineResult::Outcome::NoPlan:
+    case PipelineResult::Outcome::NoPlanExists:
       answer["outcome"] = "no_plan";
+      break;
+    case PipelineResult::Outcome::NoPlanFound:
+      answer["outcome"] = "no_plan_found";
       break;
     case PipelineResult::Outcome::Planned:
       answer["outcome"] = "planned";
@@ -168,7 +171,8 @@ json ViewerSession::plan(const json& request) {
                                     {"ending", suffix},
                                     {"stage", toString(r.stage)},
                                     {"step", pipeline.describeStep(r.object, r.atGoal)},
-                                    {"reason", r.reason}});
+                                    {"reason", r.reason},
+                                    {"proved", r.proved}});
   }
   plan_ = result.plan;
   if (plan_) {

@@ -27,8 +27,10 @@ std::string outcomeName(PipelineResult::Outcome outcome) {
   switch (outcome) {
     case PipelineResult::Outcome::Planned:
       return "planned";
-    case PipelineResult::Outcome::NoPlan:
-      return "no plan";
+    case PipelineResult::Outcome::NoPlanExists:
+      return "no plan exists";
+    case PipelineResult::Outcome::NoPlanFound:
+      return "no plan found";
     default:
       return "check failed";
   }

@@ -106,9 +106,10 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
     const bool armFailed = step.arm && !step.arm->feasible;
     if (!verdict.feasible || armFailed) {
       stats_.sequencesConsidered += perChoice;
+      const StepVerdict& failed = verdict.feasible ? *step.arm : verdict;
       rejections_.push_back({after, object, atGoal,
                              verdict.feasible ? Stage::ArmPlanning : Stage::Sequencing,
-                             verdict.feasible ? step.arm->reason : verdict.reason, perChoice});
+                             failed.reason, perChoice, failed.proved});
       continue;
     }
     const std::uint64_t before = stats_.sequencesConsidered;
@@ -125,9 +126,9 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
       std::uint64_t rejectedBelow = 0;
       for (std::size_t i = rejectionsBefore; i < rejections_.size(); ++i)
         rejectedBelow += rejections_[i].sequences;
-      rejections_.push_back({after, object, atGoal, Stage::ArmPlanning,
-                             record(object, atGoal).arm->reason,
-                             perChoice - std::min(perChoice, rejectedBelow)});
+      const StepVerdict& failed = *record(object, atGoal).arm;
+      rejections_.push_back({after, object, atGoal, Stage::ArmPlanning, failed.reason,
+                             perChoice - std::min(perChoice, rejectedBelow), failed.proved});
     }
   }
   std::vector<Rejection> proof(rejections_.begin() + static_cast<std::ptrdiff_t>(firstRejection),
@@ -135,6 +136,12 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
   for (Rejection& r : proof) r.suffix.resize(r.suffix.size() - after.size());
   deadSets_[remaining] = std::move(proof);
   return {};
+}
+
+bool allProved(const std::vector<Rejection>& rejections) {
+  for (const Rejection& r : rejections)
+    if (!r.proved) return false;
+  return true;
 }
 
 std::optional<std::vector<int>> ManipulationSequencer::run() {
@@ -160,7 +167,8 @@ std::optional<Rejection> ManipulationSequencer::classify(const std::vector<int>&
     before = without(before, sequence[k]);
     const StepVerdict& verdict = objectVerdict(sequence[k], before);
     if (!verdict.feasible)
-      return Rejection{suffix, sequence[k], before, Stage::Sequencing, verdict.reason, 1};
+      return Rejection{suffix,         sequence[k], before,        Stage::Sequencing,
+                       verdict.reason, 1,           verdict.proved};
     suffix.insert(suffix.begin(), sequence[k]);
   }
   if (const auto failing = armStageFails(sequence)) {
@@ -172,7 +180,8 @@ std::optional<Rejection> ManipulationSequencer::classify(const std::vector<int>&
                      atGoal,
                      Stage::ArmPlanning,
                      record(sequence[*failing], atGoal).arm->reason,
-                     1};
+                     1,
+                     record(sequence[*failing], atGoal).arm->proved};
   }
   return std::nullopt;
 }

@@ -55,13 +55,16 @@ StepVerdict ManipulationPipeline::objectStep(int object, ObjectSet atGoal) {
   StepVerdict verdict;
   if (!si->isValid(from.get())) {
     verdict.reason = "its initial pose is blocked";
+    verdict.proved = true;
   } else if (!si->isValid(to.get())) {
     verdict.reason = "its goal is blocked";
+    verdict.proved = true;
   } else {
     const auto outcome =
         planners::solvePathQuery(si, from.get(), to.get(), config_.planning.objectPlanner,
                                  {config_.planning.timeLimit, false});
     verdict.feasible = outcome.solved;
+    verdict.proved = outcome.provedInfeasible;
     if (!verdict.feasible) verdict.reason = "no object path: " + planners::describeOutcome(outcome);
   }
   times_.sequencing += secondsSince(start);
@@ -71,7 +74,7 @@ StepVerdict ManipulationPipeline::objectStep(int object, ObjectSet atGoal) {
 StepVerdict ManipulationPipeline::armStep(int object, ObjectSet atGoal) {
   const auto start = Clock::now();
   TransferOutcome outcome = transferPlanner_.plan(object, worldFor(object, atGoal));
-  StepVerdict verdict{outcome.success, outcome.failure};
+  StepVerdict verdict{outcome.success, outcome.failure, outcome.failureProved};
   transfers_[{object, atGoal}] = std::move(outcome);
   times_.armPlanning += secondsSince(start);
   return verdict;
@@ -101,7 +104,8 @@ PipelineResult ManipulationPipeline::run() {
   result.sequencing = sequencer_.stats();
   result.rejections = sequencer_.rejections();
   if (!sequence) {
-    result.outcome = PipelineResult::Outcome::NoPlan;
+    result.outcome = allProved(result.rejections) ? PipelineResult::Outcome::NoPlanExists
+                                                  : PipelineResult::Outcome::NoPlanFound;
     times_.total = secondsSince(start);
     result.times = times_;
     return result;

@@ -124,8 +124,11 @@ class TransferPlanner::Builder {
     const auto outcome = planners::solvePathQuery(
         si, start.get(), goal.get(), owner_.config_.planning.objectPlanner,
         {owner_.config_.planning.timeLimit, owner_.config_.planning.simplify});
-    if (!outcome.solved)
+    if (!outcome.solved) {
+      // Graspability only narrows the valid poses, so a proof without it stands with it.
+      out_.failureProved = outcome.provedInfeasible;
       return fail("no graspable path for " + name() + ": " + planners::describeOutcome(outcome));
+    }
     for (const auto* state : outcome.path->getStates()) waypoints_.push_back(poseOf(state));
     return true;
   }

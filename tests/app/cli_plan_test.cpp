@@ -48,6 +48,18 @@ TEST(CliPlan, ExitsOneWithTheReasonWhenNoPlanExists) {
   EXPECT_NE(result.output.find("fail at sequencing"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("BLOCK"), std::string::npos);
   EXPECT_NE(result.output.find("proved infeasible"), std::string::npos);
+  EXPECT_NE(result.output.find("no plan exists"), std::string::npos);
+  EXPECT_NE(result.output.find("[proved]"), std::string::npos);
+}
+
+TEST(CliPlan, ExitsFiveWhenNoPlanIsFoundButNotEveryFailureIsProved) {
+  // RRTConnect cannot prove that BLOCK's sealed goal is out of reach; it only times out.
+  const auto result = runMamp("plan " + scene("no_solution.yaml") + " --config " +
+                              sourcePath("configs/rrtconnect.yaml") + " --time-limit 0.2");
+  EXPECT_EQ(result.exitCode, 5) << result.output;
+  EXPECT_NE(result.output.find("no plan found"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("[not found]"), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find("no plan exists"), std::string::npos) << result.output;
 }
 
 TEST(CliPlan, ExitsThreeWhenAPreliminaryCheckFails) {

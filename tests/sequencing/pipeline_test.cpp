@@ -219,13 +219,23 @@ INSTANTIATE_TEST_SUITE_P(Scenes, BundledScene, ::testing::ValuesIn(bundledCases(
 
 TEST(NoSolutionScene, ReportsWhyNoPlanExists) {
   const Planned p = plan("no_solution.yaml", configFor("pf"));
-  EXPECT_EQ(p.result.outcome, PipelineResult::Outcome::NoPlan);
+  EXPECT_EQ(p.result.outcome, PipelineResult::Outcome::NoPlanExists);
   EXPECT_FALSE(p.result.plan.has_value());
   ASSERT_EQ(p.result.rejections.size(), 1u);
   const Rejection& r = p.result.rejections.front();
   EXPECT_EQ(r.stage, Stage::Sequencing);
   EXPECT_EQ(r.object, 0);
+  EXPECT_TRUE(r.proved);
   EXPECT_NE(r.reason.find("proved infeasible"), std::string::npos) << r.reason;
+}
+
+TEST(NoSolutionScene, APlannerThatCannotProveFindsNoPlanButDoesNotClaimNoneExists) {
+  PipelineConfig config = configFor("RRTConnect");
+  config.planning.timeLimit = 0.2;
+  const Planned p = plan("no_solution.yaml", config);
+  EXPECT_EQ(p.result.outcome, PipelineResult::Outcome::NoPlanFound);
+  ASSERT_EQ(p.result.rejections.size(), 1u);
+  EXPECT_FALSE(p.result.rejections.front().proved);
 }
 
 TEST(Determinism, SameSceneAndConfigGiveTheSamePlan) {

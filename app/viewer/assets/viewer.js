@@ -460,10 +460,13 @@ async function runPlanner() {
                 v.valid ? '' : 'error');
       showState(answer.summary);
       play();
-    } else if (answer.outcome === 'no_plan') {
-      setStatus('no plan: every manipulation sequence fails\n' +
-                    answer.rejections.map((r) => `${r.sequences}× at ${r.stage}: ${r.step}: ${
-                        r.reason}`).join('\n'),
+    } else if (answer.outcome === 'no_plan' || answer.outcome === 'no_plan_found') {
+      const heading = answer.outcome === 'no_plan'
+          ? 'no plan exists: every manipulation sequence fails at a step proved infeasible'
+          : 'no plan found: every sequence fails, but not every failure is proved';
+      setStatus(heading + '\n' +
+                    answer.rejections.map((r) => `${r.proved ? '[proved] ' : '[not found] '}${
+                        r.sequences}× at ${r.stage}: ${r.step}: ${r.reason}`).join('\n'),
                 'error');
       showState(answer.summary);
     } else {

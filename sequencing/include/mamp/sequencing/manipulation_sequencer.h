@@ -28,6 +28,8 @@ const char* toString(Stage stage);
 struct StepVerdict {
   bool feasible = false;
   std::string reason;  // why not, when infeasible
+  /// Infeasibility is proved (no path exists), not only "not found" by a planner.
+  bool proved = false;
 };
 
 /// A group of sequences disqualified by one failed step: every sequence that ends with `suffix`
@@ -41,7 +43,11 @@ struct Rejection {
   Stage stage = Stage::Sequencing;
   std::string reason;
   std::uint64_t sequences = 0;  // how many sequences this disqualified
+  bool proved = false;          // the failed step was proved infeasible
 };
+
+/// True when every rejection is a proof: then no sequence can work, and no plan exists.
+bool allProved(const std::vector<Rejection>& rejections);
 
 struct SequencingStats {
   std::uint64_t sequencesConsidered = 0;  // sequences decided: disqualified or handed on

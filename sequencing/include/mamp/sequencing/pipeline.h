@@ -29,9 +29,12 @@ struct StageTimes {
 };
 
 struct PipelineResult {
-  enum class Outcome { Planned, NoPlan, CheckFailed };
+  /// NoPlanExists: every sequence failed at a step proved infeasible. NoPlanFound: every sequence
+  /// failed, some at a step a planner only did not solve (a timeout, or not found at pf's
+  /// resolution), so a plan may still exist.
+  enum class Outcome { Planned, NoPlanExists, NoPlanFound, CheckFailed };
 
-  Outcome outcome = Outcome::NoPlan;
+  Outcome outcome = Outcome::NoPlanFound;
   CheckReport checks;
   std::vector<int> sequence;
   std::vector<ObjectTransfer> transfers;  // in sequence order

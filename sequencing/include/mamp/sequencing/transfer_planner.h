@@ -19,7 +19,8 @@ namespace mamp::sequencing {
 
 struct TransferOutcome {
   bool success = false;
-  std::string failure;  // what went wrong, when !success
+  std::string failure;         // what went wrong, when !success
+  bool failureProved = false;  // the object has no collision-free path at all in this world
   ObjectTransfer transfer;
   double objectPathSeconds = 0.0;
   double graspSelectionSeconds = 0.0;
