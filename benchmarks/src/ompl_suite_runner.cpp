@@ -50,8 +50,11 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   r.graph = run.count("expanded cells INTEGER") ? number(run, "expanded cells INTEGER")
                                                 : number(run, "graph states INTEGER");
   r.potentialSeconds = number(run, "nf1 time REAL");
-  r.status = r.provedInfeasible
-                 ? "proved infeasible"
+  r.cspaceSeconds = number(run, "cspace time REAL");
+  r.notFoundAtResolution = number(run, "not found at resolution BOOLEAN") > 0.5;
+  r.status = r.provedInfeasible ? "proved infeasible"
+             : r.notFoundAtResolution
+                 ? "not found at this resolution"
                  : ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(status)).asString();
   return r;
 }
@@ -144,10 +147,17 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
     });
     benchmark.setPostRunEvent([](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
       if (const auto* pf = dynamic_cast<const planners::PotentialField*>(planner.get())) {
-        run["expanded cells INTEGER"] = std::to_string(pf->expandedCells());
-        run["nf1 time REAL"] = std::to_string(pf->potentialSeconds());
-        run["validity checks INTEGER"] = std::to_string(pf->validityChecks());
+        const auto& c = pf->counts();
+        run["expanded cells INTEGER"] = std::to_string(c.expanded);
+        run["nf1 time REAL"] = std::to_string(c.potentialSeconds);
+        run["cspace time REAL"] = std::to_string(c.cspaceSeconds);
+        run["validity checks INTEGER"] = std::to_string(c.validityChecks);
+        run["free moves INTEGER"] = std::to_string(c.freeMoves);
+        run["split cells INTEGER"] = std::to_string(c.splits);
+        run["cspace layers reused INTEGER"] = std::to_string(c.layersReused);
         run["proved infeasible BOOLEAN"] = pf->provedInfeasible() ? "1" : "0";
+        run["not found at resolution BOOLEAN"] =
+            pf->answer() == planners::PotentialFieldAnswer::NotFoundAtResolution ? "1" : "0";
       }
     });
     ot::Benchmark::Request request(timeLimit, suite.memoryLimit, static_cast<unsigned>(runs), 0.05,

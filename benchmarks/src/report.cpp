@@ -84,11 +84,12 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
         "below; anytime planners are stopped at their first solution (cost threshold infinity, and "
         "BIT*'s "
         "stop_on_each_solution_improvement)\n"
-     << "- times include each planner's own precomputation (PF: its potential); 'solved' means an "
-        "exact "
-        "solution; PotentialField's 'proved infeasible' means it expanded every reachable cell of "
-        "its grid "
-        "(no path at that resolution), while sampling planners can only time out\n"
+     << "- times include each planner's own precomputation (PF: its certified C-space and its "
+        "potential, built inside the timed solve); every run starts cold (the planner's clear() "
+        "drops PF's C-space cache); 'solved' means an exact solution; PotentialField's 'proved "
+        "infeasible' means start and goal are disconnected through cells that are not FULL, so no "
+        "path exists at any resolution; 'not found at resolution' means PF neither solved nor "
+        "proved within its time or refinement limit; sampling planners can only time out\n"
      << "- PRM checks for a solution in a second thread: its runs do not repeat exactly\n\n";
 
   // Planners and their parameters, from the first query.
@@ -106,20 +107,21 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   md << "## Results per query\n\n";
   for (const auto& q : results.queries) {
     md << "### " << q.label << "\n\n"
-       << "| planner | solved | proved infeasible | median time (ms) | p90 time (ms) | median "
-          "length | median "
-          "simplified length | median graph states / PF cells | median NF1 (ms) |\n"
-       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+       << "| planner | solved | proved infeasible | not found at resolution | median time (ms) | "
+          "p90 time (ms) | median length | median simplified length | median graph states / PF "
+          "cells | median C-space (ms) | median NF1 (ms) |\n"
+       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const auto& p : q.planners) {
       if (!p.unsupported.empty()) {
-        md << "| " << p.label << " | not run: " << p.unsupported << " | | | | | | | |\n";
+        md << "| " << p.label << " | not run: " << p.unsupported << " | | | | | | | | | |\n";
         continue;
       }
       const PlannerSummary s = summarize(p);
       md << "| " << p.label << " | " << percent(s.successRate) << " | "
-         << percent(s.provedInfeasibleRate) << " | " << fixed(1000 * s.medianSeconds, 2) << " | "
-         << fixed(1000 * s.p90Seconds, 2) << " | " << fixed(s.medianLength, 2) << " | "
-         << fixed(s.medianSimplifiedLength, 2) << " | " << fixed(s.medianGraph, 0) << " | "
+         << percent(s.provedInfeasibleRate) << " | " << percent(s.notFoundAtResolutionRate) << " | "
+         << fixed(1000 * s.medianSeconds, 2) << " | " << fixed(1000 * s.p90Seconds, 2) << " | "
+         << fixed(s.medianLength, 2) << " | " << fixed(s.medianSimplifiedLength, 2) << " | "
+         << fixed(s.medianGraph, 0) << " | " << fixed(1000 * s.medianCSpaceSeconds, 2) << " | "
          << fixed(1000 * s.medianPotentialSeconds, 2) << " |\n";
     }
     md << "\n";

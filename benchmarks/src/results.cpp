@@ -21,12 +21,14 @@ double median(std::vector<double> values) {
 
 PlannerSummary summarize(const PlannerResults& results) {
   PlannerSummary s;
-  std::vector<double> seconds, lengths, simplified, graph, potential;
-  int solved = 0, proved = 0;
+  std::vector<double> seconds, lengths, simplified, graph, potential, cspace;
+  int solved = 0, proved = 0, notFound = 0;
   for (const auto& r : results.runs) {
     seconds.push_back(r.seconds);
     graph.push_back(r.graph);
     potential.push_back(r.potentialSeconds);
+    cspace.push_back(r.cspaceSeconds);
+    if (r.notFoundAtResolution) ++notFound;
     if (r.solved) {
       ++solved;
       lengths.push_back(r.length);
@@ -37,12 +39,14 @@ PlannerSummary summarize(const PlannerResults& results) {
   const double n = std::max<std::size_t>(1, results.runs.size());
   s.successRate = solved / n;
   s.provedInfeasibleRate = proved / n;
+  s.notFoundAtResolutionRate = notFound / n;
   s.medianSeconds = median(seconds);
   s.p90Seconds = quantile(seconds, 0.9);
   s.medianLength = median(lengths);
   s.medianSimplifiedLength = median(simplified);
   s.medianGraph = median(graph);
   s.medianPotentialSeconds = median(potential);
+  s.medianCSpaceSeconds = median(cspace);
   return s;
 }
 
@@ -60,7 +64,9 @@ nlohmann::json toJson(const SuiteResults& results) {
                         {"simplified_length", r.simplifiedLength},
                         {"graph", r.graph},
                         {"potential_seconds", r.potentialSeconds},
-                        {"status", r.status}});
+                        {"status", r.status},
+                        {"not_found_at_resolution", r.notFoundAtResolution},
+                        {"cspace_seconds", r.cspaceSeconds}});
       planners.push_back({{"label", p.label},
                           {"planner", p.plannerName},
                           {"anytime", p.anytime},
@@ -98,7 +104,8 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
             {r.at("solved").get<bool>(), r.at("proved_infeasible").get<bool>(),
              r.at("seconds").get<double>(), r.at("length").get<double>(),
              r.at("simplified_length").get<double>(), r.at("graph").get<double>(),
-             r.at("potential_seconds").get<double>(), r.at("status").get<std::string>()});
+             r.at("potential_seconds").get<double>(), r.at("status").get<std::string>(),
+             r.value("not_found_at_resolution", false), r.value("cspace_seconds", 0.0)});
       query.planners.push_back(std::move(planner));
     }
     results.queries.push_back(std::move(query));

@@ -16,36 +16,74 @@ void addRegion(std::vector<ConvexRegion>& regions, Polygon polygon) {
 
 }  // namespace
 
-CObstacleSlice cObstacleSlice(const std::vector<Polygon>& bodyPieces,
-                              const std::vector<Polygon>& obstaclePieces, const CellShape& cell) {
+CObstacleSlicer::CObstacleSlicer(std::vector<Polygon> bodyPieces,
+                                 std::vector<Polygon> obstaclePieces, double halfX, double halfY,
+                                 double halfTurn)
+    : body_(std::move(bodyPieces)),
+      obstacles_(std::move(obstaclePieces)),
+      halfX_(halfX),
+      halfY_(halfY),
+      halfTurn_(halfTurn),
+      box_(centeredBox(halfX, halfY)) {
+  // Turning by at most halfTurn moves a point of a piece at most its radius * halfTurn.
+  for (const Polygon& piece : body_) turnShift_.push_back(radiusAboutOrigin(piece) * halfTurn_);
+  for (const Polygon& obstacle : obstacles_)
+    obstacleBoxCores_.push_back(erodedConvex(obstacle, 0.0, halfX_, halfY_));
+  for (double shift : turnShift_) {
+    obstacleCores_.emplace_back();
+    for (const Polygon& obstacle : obstacles_)
+      obstacleCores_.back().push_back(erodedConvex(obstacle, shift, halfX_, halfY_));
+  }
+}
+
+CObstacleSlicer::TurnedPiece CObstacleSlicer::turnedPiece(std::size_t i, double middle) const {
+  const Polygon& piece = body_[i];
+  TurnedPiece turned;
+  // May hit: the obstacle grown by the hull the piece sweeps over the orientations and the box.
+  turned.sweptBack =
+      negated(minkowskiSum(sweptHull(piece, middle - halfTurn_, middle + halfTurn_), box_));
+  // Surely hits: a point that stays inside the piece for every configuration of the cell meets
+  // the obstacle, or a point of the piece at the centre stays inside the obstacle.
+  Polygon middlePiece;
+  for (const Vec2& v : piece.vertices) middlePiece.vertices.push_back(rotate(v, middle));
+  turned.coreAll = negated(erodedConvex(middlePiece, turnShift_[i], halfX_, halfY_));
+  turned.coreTurn = negated(erodedConvex(middlePiece, turnShift_[i]));
+  turned.back = negated(middlePiece);
+  return turned;
+}
+
+void CObstacleSlicer::addPair(const TurnedPiece& turned, std::size_t i, std::size_t j,
+                              CObstacleSlice& out) const {
+  addRegion(out.mayHit, minkowskiSum(obstacles_[j], turned.sweptBack));
+  if (turned.coreAll.size() >= 3)
+    addRegion(out.surelyHit, minkowskiSum(obstacles_[j], turned.coreAll));
+  if (turned.coreTurn.size() >= 3 && obstacleBoxCores_[j].size() >= 3)
+    addRegion(out.surelyHit, minkowskiSum(obstacleBoxCores_[j], turned.coreTurn));
+  if (obstacleCores_[i][j].size() >= 3)
+    addRegion(out.surelyHit, minkowskiSum(obstacleCores_[i][j], turned.back));
+}
+
+Vec2 CObstacleSlicer::reach(std::size_t piece) const {
+  // The swept hull's tangent points lie within radius / cos(pi / 8) of the origin.
+  const double r = radiusAboutOrigin(body_[piece]) / std::cos(kPi / 8.0) * (1.0 + 1e-9);
+  return {r + halfX_, r + halfY_};
+}
+
+CObstacleSlice CObstacleSlicer::slice(double middle) const {
   CObstacleSlice slice;
-  const double middle = 0.5 * (cell.thetaLow + cell.thetaHigh);
-  const double halfTurn = 0.5 * (cell.thetaHigh - cell.thetaLow);
-  const Polygon box = centeredBox(cell.halfX, cell.halfY);
-  for (const Polygon& piece : bodyPieces) {
-    // May hit: the obstacle grown by the hull the piece sweeps over the orientations and the box.
-    const Polygon sweptBack =
-        negated(minkowskiSum(sweptHull(piece, cell.thetaLow, cell.thetaHigh), box));
-    // Surely hits: a point that stays inside the piece for every configuration of the cell meets
-    // the obstacle, or a point of the piece at the centre stays inside the obstacle. Turning by at
-    // most halfTurn moves a point of the piece at most radius * halfTurn.
-    Polygon middlePiece;
-    for (const Vec2& v : piece.vertices) middlePiece.vertices.push_back(rotate(v, middle));
-    const double turnShift = radiusAboutOrigin(piece) * halfTurn;
-    const Polygon coreAll = negated(erodedConvex(middlePiece, turnShift, cell.halfX, cell.halfY));
-    const Polygon coreTurn = negated(erodedConvex(middlePiece, turnShift));
-    const Polygon back = negated(middlePiece);
-    for (const Polygon& obstacle : obstaclePieces) {
-      addRegion(slice.mayHit, minkowskiSum(obstacle, sweptBack));
-      if (coreAll.size() >= 3) addRegion(slice.surelyHit, minkowskiSum(obstacle, coreAll));
-      const Polygon obstacleBoxCore = erodedConvex(obstacle, 0.0, cell.halfX, cell.halfY);
-      if (coreTurn.size() >= 3 && obstacleBoxCore.size() >= 3)
-        addRegion(slice.surelyHit, minkowskiSum(obstacleBoxCore, coreTurn));
-      const Polygon obstacleCore = erodedConvex(obstacle, turnShift, cell.halfX, cell.halfY);
-      if (obstacleCore.size() >= 3) addRegion(slice.surelyHit, minkowskiSum(obstacleCore, back));
-    }
+  slice.mayHit.reserve(body_.size() * obstacles_.size());
+  for (std::size_t i = 0; i < body_.size(); ++i) {
+    const TurnedPiece turned = turnedPiece(i, middle);
+    for (std::size_t j = 0; j < obstacles_.size(); ++j) addPair(turned, i, j, slice);
   }
   return slice;
+}
+
+CObstacleSlice cObstacleSlice(const std::vector<Polygon>& bodyPieces,
+                              const std::vector<Polygon>& obstaclePieces, const CellShape& cell) {
+  return CObstacleSlicer(bodyPieces, obstaclePieces, cell.halfX, cell.halfY,
+                         0.5 * (cell.thetaHigh - cell.thetaLow))
+      .slice(0.5 * (cell.thetaLow + cell.thetaHigh));
 }
 
 bool centreMayHit(const CObstacleSlice& slice, const Vec2& centre, double margin) {

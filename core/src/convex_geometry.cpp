@@ -95,8 +95,19 @@ Polygon minkowskiSum(const Polygon& a, const Polygon& b) {
       ++j;
     }
   }
-  // Parallel edges leave collinear vertices; the hull removes them (and guards rounding).
-  return convexHull(std::move(out.vertices));
+  // Parallel edges leave collinear (or, by rounding, barely reflex) vertices: drop them.
+  Polygon clean;
+  clean.vertices.reserve(out.size());
+  const std::size_t k = out.size();
+  for (std::size_t c = 0; c < k; ++c) {
+    const Vec2& prev = out.vertices[(c + k - 1) % k];
+    const Vec2& v = out.vertices[c];
+    const Vec2& next = out.vertices[(c + 1) % k];
+    const Vec2 e1 = v - prev, e2 = next - v;
+    if (cross(e1, e2) > 1e-12 * e1.norm() * e2.norm()) clean.vertices.push_back(v);
+  }
+  if (clean.size() < 3) return convexHull(std::move(out.vertices));
+  return clean;
 }
 
 Polygon centeredBox(double halfX, double halfY) {

@@ -6,8 +6,15 @@ namespace mamp {
 
 namespace ob = ompl::base;
 
+void ObjectStateSpace::interpolate(const ob::State* from, const ob::State* to, double t,
+                                   ob::State* state) const {
+  ob::SE2StateSpace::interpolate(from, to, t, state);
+  auto* s = state->as<StateType>();
+  if (s->getYaw() >= kPi) s->setYaw(s->getYaw() - kTwoPi);
+}
+
 std::shared_ptr<ob::SE2StateSpace> makeObjectStateSpace(const Aabb2& workspace) {
-  auto space = std::make_shared<ob::SE2StateSpace>();
+  auto space = std::make_shared<ObjectStateSpace>();
   ob::RealVectorBounds bounds(2);
   bounds.setLow(0, workspace.min.x());
   bounds.setHigh(0, workspace.max.x());

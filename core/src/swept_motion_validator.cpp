@@ -28,7 +28,7 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
     ob::State* probe = borrowState();
     bool valid = true;
     for (unsigned int i = 1; i < n && valid; ++i) {
-      interpolate(s1, s2, static_cast<double>(i) / n, probe);
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
       valid = si_->isValid(probe);
     }
     returnState(probe);
@@ -48,7 +48,7 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   bool valid = true;
   unsigned int i = 1;
   for (; i <= n; ++i) {
-    interpolate(s1, s2, static_cast<double>(i) / n, probe);
+    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
     if (!si_->isValid(probe)) {
       valid = false;
       break;
@@ -56,21 +56,14 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   }
   if (!valid) {
     lastValid.second = static_cast<double>(i - 1) / n;
-    if (lastValid.first) interpolate(s1, s2, lastValid.second, lastValid.first);
+    if (lastValid.first)
+      si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
     ++invalid_;
   } else {
     ++valid_;
   }
   returnState(probe);
   return valid;
-}
-
-void SweptMotionValidator::interpolate(const ob::State* s1, const ob::State* s2, double t,
-                                       ob::State* out) const {
-  si_->getStateSpace()->interpolate(s1, s2, t, out);
-  // OMPL's SO(2) interpolation across the wrap can give exactly +pi, which its bounds ([-pi,
-  // pi)) refuse although it is the same orientation as -pi: wrap it.
-  si_->enforceBounds(out);
 }
 
 SweptMotionValidator::~SweptMotionValidator() {

@@ -2,8 +2,7 @@
 
 namespace mamp::planners {
 
-CellTree::CellTree(const Se2CellGrid& grid)
-    : grid_(grid), splitLevelZero_(grid.levelZeroCount(), 0) {}
+CellTree::CellTree(const Se2CellGrid& grid) : grid_(grid), splitLevelZero_(grid.levelZeroCount()) {}
 
 bool CellTree::isLeaf(const CellKey& key) const {
   if (key.level() == 0) return splitLevelZero_[slot(key)] == 0;

@@ -1,6 +1,8 @@
 #include "mamp/planners/cspace/certified_cspace.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "mamp/core/convex_decomposition.h"
 #include "mamp/core/convex_geometry.h"
@@ -46,48 +48,104 @@ CellKey Se2CellGrid::levelZeroCellOf(const Pose2& pose) const {
   return CellKey::make(0, index(pose.x - x0, cellX, cellsX), index(pose.y - y0, cellY, cellsY), t);
 }
 
-CertifiedCSpace::CertifiedCSpace(const RigidBodyWorkspace& workspace, const Se2CellGrid& grid,
-                                 const std::shared_ptr<CSpaceCache>& cache)
-    : grid_(grid), words_((grid.cellsX + 63) / 64) {
-  const auto begin = Clock::now();
-  const Aabb2& area = workspace.workspace;
-  const double scale = std::max({area.width(), area.height(), 1.0});
-  margin_ = 1e-7 * scale;
-  workspace_ = area;
-  bodyPieces_ = convexDecomposition(workspace.checkedBody);
+/// One slice (a level and an orientation interval), built pair by pair as cells need them: a
+/// centre is tested only against the (body piece, obstacle piece) pairs whose regions can reach
+/// it, and each pair's regions are made the first time a centre comes near.
+struct CertifiedCSpace::SliceIndex {
+  const CObstacleSlicer& slicer;
+  const std::vector<Aabb2>& obstacleBounds;
+  double middle;
+  WorkspaceSlice leaving;
+  std::vector<std::unique_ptr<CObstacleSlicer::TurnedPiece>> turned;  // per body piece
+  std::vector<std::unique_ptr<CObstacleSlice>> pairs;  // [piece * obstacles + obstacle]
+  unsigned pairsBuilt = 0;
 
-  // The fixed obstacles and the workspace's bounds make one layer; each held object one.
+  SliceIndex(const CObstacleSlicer& s, const std::vector<Aabb2>& bounds, double m,
+             WorkspaceSlice leave)
+      : slicer(s),
+        obstacleBounds(bounds),
+        middle(m),
+        leaving(leave),
+        turned(s.pieceCount()),
+        pairs(s.pieceCount() * s.obstacleCount()) {}
+
+  const CObstacleSlice& pair(std::size_t i, std::size_t j) {
+    auto& built = pairs[i * slicer.obstacleCount() + j];
+    if (!built) {
+      if (!turned[i])
+        turned[i] = std::make_unique<CObstacleSlicer::TurnedPiece>(slicer.turnedPiece(i, middle));
+      built = std::make_unique<CObstacleSlice>();
+      slicer.addPair(*turned[i], i, j, *built);
+      ++pairsBuilt;
+    }
+    return *built;
+  }
+
+  CellClass classify(const Vec2& centre, double margin) {
+    if (centreSurelyLeaves(leaving, centre, margin)) return CellClass::Full;
+    bool may = centreMayLeave(leaving, centre, margin);
+    for (std::size_t i = 0; i < slicer.pieceCount(); ++i) {
+      const Vec2 reach = slicer.reach(i) + Vec2(margin, margin);
+      for (std::size_t j = 0; j < slicer.obstacleCount(); ++j) {
+        const Aabb2& box = obstacleBounds[j];
+        if (centre.x() < box.min.x() - reach.x() || centre.x() > box.max.x() + reach.x() ||
+            centre.y() < box.min.y() - reach.y() || centre.y() > box.max.y() + reach.y())
+          continue;
+        const CObstacleSlice& regions = pair(i, j);
+        if (centreSurelyHits(regions, centre, margin)) return CellClass::Full;
+        may = may || centreMayHit(regions, centre, margin);
+      }
+    }
+    return may ? CellClass::Mixed : CellClass::Empty;
+  }
+};
+
+CertifiedCSpace::CertifiedCSpace(const RigidBodyWorkspace& workspace, const Se2CellGrid& grid,
+                                 std::shared_ptr<CSpaceCache> cache)
+    : grid_(grid), words_((grid.cellsX + 63) / 64), cache_(std::move(cache)) {
+  const auto begin = Clock::now();
+  workspace_ = workspace.workspace;
+  const double scale = std::max({workspace_.width(), workspace_.height(), 1.0});
+  margin_ = 1e-7 * scale;
+  bodyPieces_ = convexDecomposition(workspace.checkedBody);
   const auto fixedEnd =
       workspace.staticObstacles.begin() + static_cast<long>(workspace.fixedObstacleCount);
-  const std::vector<Polygon> fixedPieces = piecesOf({workspace.staticObstacles.begin(), fixedEnd});
+  fixedPieces_ = piecesOf({workspace.staticObstacles.begin(), fixedEnd});
+  allPieces_ = fixedPieces_;
+  for (auto held = fixedEnd; held != workspace.staticObstacles.end(); ++held) {
+    heldPieces_.push_back(convexDecomposition(*held));
+    allPieces_.insert(allPieces_.end(), heldPieces_.back().begin(), heldPieces_.back().end());
+  }
+  for (const Polygon& piece : allPieces_) pieceBounds_.push_back(boundingBox(piece));
+  layerKeyBase_ = ContentHash().add(grid_).add(margin_).add(workspace.checkedBody).value();
+  known_ = ZeroedBytes(grid_.levelZeroCount());
+  stats_.seconds = secondsSince(begin);
+}
 
-  auto keyOf = [&](const std::vector<Polygon>& obstacles, const Aabb2* bounds) {
-    ContentHash hash;
-    hash.add(grid_).add(margin_).add(workspace.checkedBody);
-    if (bounds)
-      hash.add(bounds->min.x()).add(bounds->min.y()).add(bounds->max.x()).add(bounds->max.y());
-    for (const Polygon& p : obstacles) hash.add(p);
-    return hash.value();
-  };
+CertifiedCSpace::~CertifiedCSpace() = default;
+
+void CertifiedCSpace::rasterise() {
+  if (rasterised_) return;
+  const auto begin = Clock::now();
+  // The fixed obstacles and the workspace's bounds make one layer; each held object one.
   auto layerOf = [&](const std::vector<Polygon>& pieces, const Aabb2* bounds) {
     auto build = [&] {
       ++stats_.layersBuilt;
       return buildCSpaceLayer(bodyPieces_, pieces, grid_, margin_, bounds);
     };
-    if (!cache) return std::make_shared<const CSpaceLayer>(build());
+    if (!cache_) return std::make_shared<const CSpaceLayer>(build());
+    ContentHash key;
+    key.add(layerKeyBase_);
+    if (bounds)
+      key.add(bounds->min.x()).add(bounds->min.y()).add(bounds->max.x()).add(bounds->max.y());
+    for (const Polygon& p : pieces) key.add(p);
     const unsigned builtBefore = stats_.layersBuilt;
-    auto layer = cache->layer(keyOf(pieces, bounds), build);
+    auto layer = cache_->layer(key.value(), build);
     if (stats_.layersBuilt == builtBefore) ++stats_.layersReused;
     return layer;
   };
-
-  std::vector<std::shared_ptr<const CSpaceLayer>> layers{layerOf(fixedPieces, &area)};
-  obstaclePieces_ = fixedPieces;
-  for (auto held = fixedEnd; held != workspace.staticObstacles.end(); ++held) {
-    std::vector<Polygon> pieces = convexDecomposition(*held);
-    layers.push_back(layerOf(pieces, nullptr));
-    obstaclePieces_.insert(obstaclePieces_.end(), pieces.begin(), pieces.end());
-  }
+  std::vector<std::shared_ptr<const CSpaceLayer>> layers{layerOf(fixedPieces_, &workspace_)};
+  for (const auto& pieces : heldPieces_) layers.push_back(layerOf(pieces, nullptr));
 
   const std::size_t rows = std::size_t{grid_.cellsTheta} * grid_.cellsY;
   full_.assign(rows * words_, 0);
@@ -105,7 +163,9 @@ CertifiedCSpace::CertifiedCSpace(const RigidBodyWorkspace& workspace, const Se2C
     stats_.mixedCells += static_cast<std::uint64_t>(__builtin_popcountll(may_[w] & ~full_[w]));
   }
   stats_.emptyCells = grid_.levelZeroCount() - stats_.fullCells - stats_.mixedCells;
-  stats_.seconds = secondsSince(begin);
+  rasterised_ = true;
+  known_ = ZeroedBytes();
+  stats_.seconds += secondsSince(begin);
 }
 
 std::vector<std::uint64_t> CertifiedCSpace::passableRows() const {
@@ -119,32 +179,41 @@ std::vector<std::uint64_t> CertifiedCSpace::passableRows() const {
   return rows;
 }
 
-const CertifiedCSpace::Slices& CertifiedCSpace::slicesFor(const CellKey& key) {
+CertifiedCSpace::SliceIndex& CertifiedCSpace::sliceFor(const CellKey& key) {
   const auto id = std::make_pair(key.level(), key.t());
   auto found = slices_.find(id);
-  if (found == slices_.end()) {
-    const CellShape shape = grid_.shape(key);
-    found = slices_
-                .emplace(id, Slices{cObstacleSlice(bodyPieces_, obstaclePieces_, shape),
-                                    workspaceSlice(bodyPieces_, workspace_, shape)})
-                .first;
-  }
-  return found->second;
+  if (found != slices_.end()) return *found->second;
+  const auto begin = Clock::now();
+  const CellShape shape = grid_.shape(key);
+  auto slicer = slicers_.find(key.level());
+  if (slicer == slicers_.end())
+    slicer =
+        slicers_
+            .emplace(key.level(), CObstacleSlicer(bodyPieces_, allPieces_, shape.halfX, shape.halfY,
+                                                  0.5 * (shape.thetaHigh - shape.thetaLow)))
+            .first;
+  ++stats_.slices;
+  auto index = std::make_unique<SliceIndex>(slicer->second, pieceBounds_,
+                                            0.5 * (shape.thetaLow + shape.thetaHigh),
+                                            workspaceSlice(bodyPieces_, workspace_, shape));
+  stats_.seconds += secondsSince(begin);
+  return *slices_.emplace(id, std::move(index)).first->second;
+}
+
+CellClass CertifiedCSpace::classifyAlone(const CellKey& key) {
+  ++stats_.cellsClassified;
+  const Pose2 centre = grid_.centre(key);
+  SliceIndex& slice = sliceFor(key);
+  const auto begin = Clock::now();
+  const unsigned before = slice.pairsBuilt;
+  const CellClass c = slice.classify(Vec2(centre.x, centre.y), margin_);
+  if (slice.pairsBuilt != before) stats_.seconds += secondsSince(begin);  // built regions
+  return c;
 }
 
 CellClass CertifiedCSpace::classify(const CellKey& key) {
   if (key.level() == 0) return levelZeroClass(key.x(), key.y(), key.t());
-  ++stats_.refinedClassifications;
-  const Slices& slices = slicesFor(key);
-  const Pose2 centre = grid_.centre(key);
-  const Vec2 point(centre.x, centre.y);
-  if (centreSurelyLeaves(slices.leaving, point, margin_) ||
-      centreSurelyHits(slices.obstacles, point, margin_))
-    return CellClass::Full;
-  return centreMayLeave(slices.leaving, point, margin_) ||
-                 centreMayHit(slices.obstacles, point, margin_)
-             ? CellClass::Mixed
-             : CellClass::Empty;
+  return classifyAlone(key);
 }
 
 }  // namespace mamp::planners

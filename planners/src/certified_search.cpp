@@ -38,8 +38,8 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
       maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
       constrained_(body.rigidBodyWorkspace().hasConstraints),
       tree_(space.grid()),
-      levelZeroFlags_(space.grid().levelZeroCount(), 0),
-      levelZeroParent_(space.grid().levelZeroCount(), kNoParent),
+      levelZeroFlags_(space.grid().levelZeroCount()),
+      levelZeroParent_(space.grid().levelZeroCount()),  // all kNoParent
       from_(si->allocState()),
       to_(si->allocState()),
       probe_(si->allocState()) {}
@@ -50,7 +50,7 @@ CertifiedSearch::~CertifiedSearch() {
   si_->freeState(probe_);
 }
 
-CellClass CertifiedSearch::classOf(const CellKey& leaf) const {
+CellClass CertifiedSearch::classOf(const CellKey& leaf) {
   const CellClass c = leaf.level() == 0 ? space_.levelZeroClass(leaf.x(), leaf.y(), leaf.t())
                                         : tree_.childClass(leaf);
   // An untrusted classification (the start or goal leaf FULL) is never used to skip a cell.
@@ -248,11 +248,28 @@ std::optional<SearchAnswer> CertifiedSearch::begin(const ob::State* start, const
   trusted_ =
       space_.levelZeroClass(startLeaf_.x(), startLeaf_.y(), startLeaf_.t()) != CellClass::Full &&
       space_.levelZeroClass(goalLeaf_.x(), goalLeaf_.y(), goalLeaf_.t()) != CellClass::Full;
-  if (!trusted_) {
+  if (!trusted_)
     OMPL_ERROR(
         "PotentialField: the valid start or goal lies in a cell classified FULL; proofs "
         "are off for this query");
-    return std::nullopt;
+  if (ptc) return SearchAnswer::TimeLimit;
+  return std::nullopt;
+}
+
+std::optional<SearchAnswer> CertifiedSearch::tryProof(const ob::PlannerTerminationCondition& ptc) {
+  provedOnce_ = true;
+  if (!trusted_) return std::nullopt;
+  if (!space_.rasterised()) {
+    space_.rasterise();
+    trusted_ =
+        space_.levelZeroClass(startLeaf_.x(), startLeaf_.y(), startLeaf_.t()) != CellClass::Full &&
+        space_.levelZeroClass(goalLeaf_.x(), goalLeaf_.y(), goalLeaf_.t()) != CellClass::Full;
+    if (!trusted_) {
+      OMPL_ERROR(
+          "PotentialField: the valid start or goal lies in a cell rasterised FULL; proofs "
+          "are off for this query");
+      return std::nullopt;
+    }
   }
   ++counts_.proofs;
   const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
@@ -279,10 +296,16 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       if ((++pops & 63u) == 0 && ptc) return SearchAnswer::TimeLimit;
       // A refused leaf closer to the goal than anything open: the search is about to climb out
       // of a well of the potential, so look finer where it was refused, as long as splitting
-      // (eight classifications a split) has cost no more than expanding.
-      if (!refused_.empty() && refused_.front().potential < open_.front().potential &&
-          8 * (counts_.splits + 1) <= counts_.expanded &&
-          refineFrontier(ptc, open_.front().potential)) {
+      // (eight classifications a split) has cost no more than expanding. Once the search has
+      // grown large, ask whether a path can exist at all.
+      // Refining is for when a path may exist: only after the first connectivity test.
+      const bool eager = provedOnce_ && !refused_.empty() &&
+                         refused_.front().potential < open_.front().potential &&
+                         8 * (counts_.splits + 1) <= counts_.expanded;
+      if (!provedOnce_ && counts_.expanded >= kProofAfterExpansions) {
+        if (const auto answer = tryProof(ptc)) return *answer;
+      }
+      if (eager && refineFrontier(ptc, open_.front().potential)) {
         ++counts_.rounds;
         continue;
       }
@@ -309,25 +332,18 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       }
       expand(entry.cell, false);
     }
-    // The open list ran dry. With splits since the start, connectivity may have changed.
-    if (trusted_ && counts_.splits > 0 && counts_.rounds + 1 >= nextProofRound) {
+    // The open list ran dry: the first time, or with splits since, connectivity may tell.
+    if (!provedOnce_ || (counts_.splits > 0 && counts_.rounds + 1 >= nextProofRound)) {
       nextProofRound = 2 * (counts_.rounds + 1);
-      ++counts_.proofs;
-      const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
-      if (c == Connectivity::Disconnected) return SearchAnswer::ProvedInfeasible;
-      if (c == Connectivity::Interrupted) return SearchAnswer::TimeLimit;
+      if (const auto answer = tryProof(ptc)) return *answer;
     }
     if (ptc) return SearchAnswer::TimeLimit;
     const bool refined = refineFrontier(ptc, std::numeric_limits<double>::infinity());
     ++counts_.rounds;
     if (!refined) {
       // Nothing left to refine: a last look for a proof with every split made.
-      if (trusted_ && counts_.splits > 0) {
-        ++counts_.proofs;
-        const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
-        if (c == Connectivity::Disconnected) return SearchAnswer::ProvedInfeasible;
-        if (c == Connectivity::Interrupted) return SearchAnswer::TimeLimit;
-      }
+      if (counts_.splits > 0)
+        if (const auto answer = tryProof(ptc)) return *answer;
       return SearchAnswer::DepthLimit;
     }
   }

@@ -19,6 +19,7 @@
 
 #include "mamp/core/rigid_body_workspace.h"
 #include "mamp/planners/cspace/cell_tree.h"
+#include "mamp/planners/cspace/zeroed_bytes.h"
 #include "mamp/planners/grid_potential.h"
 
 namespace mamp::planners {
@@ -46,8 +47,7 @@ class CertifiedSearch {
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
 
-  /// Places start and goal and tries the proof on the level-0 cells, before any potential is
-  /// needed: an answer when that settles the query.
+  /// Places start and goal (an answer only if the termination condition already fired).
   std::optional<SearchAnswer> begin(const ompl::base::State* start, const ompl::base::State* goal,
                                     const ompl::base::PlannerTerminationCondition& ptc);
   /// The search, after begin() and once the potential is prepared.
@@ -70,6 +70,8 @@ class CertifiedSearch {
     kRejected = 16,  // refused at least once and not entered
   };
   static constexpr std::uint8_t kNoParent = 0, kRootParent = 0xff, kFarParent = 0xfe;
+  /// A search this large without a path asks for a proof before going on.
+  static constexpr std::uint64_t kProofAfterExpansions = 256;
   struct LeafState {
     std::uint8_t flags = 0;
     CellKey parent;
@@ -89,7 +91,9 @@ class CertifiedSearch {
     }
   };
 
-  CellClass classOf(const CellKey& leaf) const;
+  CellClass classOf(const CellKey& leaf);
+  /// Rasterises the space if needed and asks whether start and goal are still connected.
+  std::optional<SearchAnswer> tryProof(const ompl::base::PlannerTerminationCondition& ptc);
   std::uint8_t& flags(const CellKey& leaf);
   std::uint8_t flagsOf(const CellKey& leaf) const;
   void setParent(const CellKey& leaf, const CellKey& parent, bool fromRoot);
@@ -111,8 +115,8 @@ class CertifiedSearch {
   unsigned maxLevel_;
   bool constrained_;
   CellTree tree_;
-  std::vector<std::uint8_t> levelZeroFlags_;
-  std::vector<std::uint8_t> levelZeroParent_;  // direction 0..26 from its parent, or a marker
+  ZeroedBytes levelZeroFlags_;
+  ZeroedBytes levelZeroParent_;  // direction 0..26 from its parent, or a marker
   std::unordered_map<CellKey, LeafState, CellKeyHash> fine_;        // leaves below level 0
   std::unordered_map<CellKey, LeafState, CellKeyHash> farParents_;  // level-0 leaves, other parents
   std::vector<OpenEntry> open_;  // a binary heap (std::push_heap with greater)
@@ -128,7 +132,8 @@ class CertifiedSearch {
   std::uint64_t order_ = 0;
   Pose2 startPose_, goalPose_;
   CellKey startLeaf_, goalLeaf_;
-  bool trusted_ = true;  // the start and goal leaves are not FULL, as soundness demands
+  bool trusted_ = true;      // the start and goal leaves are not FULL, as soundness demands
+  bool provedOnce_ = false;  // the first connectivity test ran
   ompl::base::State *from_, *to_, *probe_;
   const ompl::base::State* goalState_ = nullptr;
   std::vector<Pose2> path_;

@@ -74,9 +74,11 @@ CSpaceLayer buildCSpaceLayer(const std::vector<Polygon>& bodyPieces,
                            static_cast<int>(grid.cellsX),
                            static_cast<int>(grid.cellsY)};
   const std::size_t words = layer.wordsPerRow;
+  const CellShape shape = grid.shape(CellKey::make(0, 0, 0, 0));
+  const CObstacleSlicer slicer(bodyPieces, obstaclePieces, shape.halfX, shape.halfY,
+                               0.5 * grid.cellTheta);
   for (std::uint32_t t = 0; t < grid.cellsTheta; ++t) {
-    const CObstacleSlice slice =
-        cObstacleSlice(bodyPieces, obstaclePieces, grid.shape(CellKey::make(0, 0, 0, t)));
+    const CObstacleSlice slice = slicer.slice(grid.centre(CellKey::make(0, 0, 0, t)).theta);
     // The rows this slice may touch: those of its may-hit regions' boxes (full ones lie inside),
     // or all of them when leaving the workspace counts.
     Aabb2 extent;

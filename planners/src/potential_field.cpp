@@ -114,7 +114,10 @@ std::vector<bool> PotentialField::valuesTheCheckerIgnores() const {
 void PotentialField::setup() {
   ob::Planner::setup();
   grid_ = std::make_unique<StateGrid>(si_->getStateSpace(), resolution_, valuesTheCheckerIgnores());
-  potential_ = customPotential_ ? customPotential_ : choosePotential();
+  // The potential is built in solve(), inside the time a benchmark measures; choosing it here
+  // only reports a potential that cannot work on this space as a setup error.
+  potential_.reset();
+  if (!customPotential_) potentialKind();
 }
 
 void PotentialField::clear() {
@@ -125,10 +128,11 @@ void PotentialField::clear() {
   validity_.reset();
   counts_ = Counts{};
   answer_ = PotentialFieldAnswer::None;
+  potential_.reset();
   if (cache_) cache_->clear();
 }
 
-GridPotentialPtr PotentialField::choosePotential() const {
+std::string PotentialField::potentialKind() const {
   const auto* rigid =
       dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
   const bool se2 = si_->getStateSpace()->getType() == ob::STATE_SPACE_SE2;
@@ -138,11 +142,18 @@ GridPotentialPtr PotentialField::choosePotential() const {
     for (const auto& axis : grid_->axes()) allAngles = allAngles && axis.wraps;
     name = rigid && se2 ? "workspace_nf1" : allAngles ? "grid_nf1" : "distance";
   }
+  if (name == "workspace_nf1" && (!rigid || !se2))
+    throw ompl::Exception(
+        "PotentialField: potential 'workspace_nf1' needs an SE(2) space whose validity "
+        "checker describes the workspace (a mamp object query)");
+  return name;
+}
+
+GridPotentialPtr PotentialField::choosePotential() const {
+  const std::string name = potentialKind();
   if (name == "workspace_nf1") {
-    if (!rigid || !se2)
-      throw ompl::Exception(
-          "PotentialField: potential 'workspace_nf1' needs an SE(2) space whose validity "
-          "checker describes the workspace (a mamp object query)");
+    const auto* rigid =
+        dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
     return std::make_shared<WorkspaceNf1Potential>(
         rigid->rigidBodyWorkspace(), bitmapCells_,
         arbitration_ == "sum" ? Arbitration::Sum : Arbitration::MinPlusEpsilonMax, epsilon_);
@@ -183,6 +194,9 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
       return ob::PlannerStatus::EXACT_SOLUTION;
     }
   }
+  const auto potentialStart = Clock::now();
+  if (!potential_) potential_ = customPotential_ ? customPotential_ : choosePotential();
+  counts_.potentialSeconds = secondsSince(potentialStart);
 
   const auto* rigid =
       dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
@@ -199,26 +213,27 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   cspace_ = std::make_unique<CertifiedCSpace>(
       workspace,
       se2CellGrid(workspace.workspace, resolution_.positionCells, resolution_.thetaCells), cache_);
-  const CertifiedCSpace::Stats& built = cspace_->stats();
   counts_.certified = true;
+
+  certifiedSearch_ =
+      std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_, maxRefinement_);
+  // Start and goal placed; then the potential, then the search.
+  std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
+  if (!found) {
+    validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
+    const auto prepareStart = Clock::now();
+    const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
+    counts_.potentialSeconds += secondsSince(prepareStart);
+    found = prepared ? certifiedSearch_->run(ptc) : SearchAnswer::TimeLimit;
+  }
+  const CertifiedCSpace::Stats& built = cspace_->stats();
   counts_.cspaceSeconds = built.seconds;
   counts_.layersBuilt = built.layersBuilt;
   counts_.layersReused = built.layersReused;
   counts_.fullCells = built.fullCells;
   counts_.emptyCells = built.emptyCells;
   counts_.mixedCells = built.mixedCells;
-
-  certifiedSearch_ =
-      std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_, maxRefinement_);
-  // A proof on the level-0 cells needs no potential: try it first.
-  std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
-  if (!found) {
-    validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
-    const auto prepareStart = Clock::now();
-    const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
-    counts_.potentialSeconds = secondsSince(prepareStart);
-    found = prepared ? certifiedSearch_->run(ptc) : SearchAnswer::TimeLimit;
-  }
+  counts_.cellsClassified = built.cellsClassified;
   const SearchCounts& c = certifiedSearch_->counts();
   counts_.expanded = c.expanded;
   counts_.reached = c.reached;
@@ -259,7 +274,7 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
   validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
   const auto prepareStart = Clock::now();
   const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
-  counts_.potentialSeconds = secondsSince(prepareStart);
+  counts_.potentialSeconds += secondsSince(prepareStart);
   if (!prepared) {
     counts_.validityChecks = validity_->checks();
     counts_.timeLimit = true;

@@ -90,7 +90,7 @@ TEST(CliPlanners, ListsEveryPlannerWithItsParameters) {
                         text.find("\n" + std::string(name) + "  [") != std::string::npos;
     EXPECT_TRUE(listed) << name;
   }
-  EXPECT_THAT(r.output, HasSubstr("theta_cells = 64"));
+  EXPECT_THAT(r.output, HasSubstr("theta_cells = 32"));
   EXPECT_THAT(r.output, HasSubstr("range = 0"));
 }
 

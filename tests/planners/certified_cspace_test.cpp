@@ -123,6 +123,7 @@ Pose2 sampleInCell(std::mt19937& rng, const Se2CellGrid& grid, const CellKey& ke
 
 TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfiguration) {
   std::uint64_t fullSamples = 0, emptySamples = 0, mixedSamples = 0, refinedSamples = 0;
+  std::uint64_t rasterFullSamples = 0, rasterEmptySamples = 0;
   for (unsigned seed = 1; seed <= 50; ++seed) {
     const RandomWorld world = randomWorld(seed);
     auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
@@ -133,7 +134,10 @@ TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfigur
     std::uniform_int_distribution<unsigned> positions(24, 96), thetas(8, 48);
     const Se2CellGrid grid =
         se2CellGrid(world.geometry->scene().workspace, positions(rng), thetas(rng));
+    // Cells classified one by one (as the search does) and rasterised (as proofs do).
     CertifiedCSpace space(checker->rigidBodyWorkspace(), grid, nullptr);
+    CertifiedCSpace raster(checker->rigidBodyWorkspace(), grid, nullptr);
+    raster.rasterise();
     std::uniform_int_distribution<std::uint32_t> cx(0, grid.cellsX - 1), cy(0, grid.cellsY - 1),
         ct(0, grid.cellsTheta - 1);
     std::uniform_int_distribution<unsigned> levels(0, 3);
@@ -145,6 +149,7 @@ TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfigur
       const unsigned level = levels(rng);
       for (unsigned l = 0; l < level; ++l) key = key.child(static_cast<unsigned>(rng() % 8));
       const CellClass c = space.classify(key);
+      const CellClass rasterised = raster.classify(key);
       const CellShape shape = grid.shape(key);
       const Pose2 centre = grid.centre(key);
       for (int sample = 0; sample < 10; ++sample) {
@@ -167,6 +172,14 @@ TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfigur
         } else {
           ++mixedSamples;
         }
+        if (level == 0 && rasterised == CellClass::Full) {
+          EXPECT_FALSE(valid) << "seed " << seed << ": valid pose in a rasterised FULL cell";
+          ++rasterFullSamples;
+        }
+        if (level == 0 && rasterised == CellClass::Empty) {
+          EXPECT_TRUE(valid) << "seed " << seed << ": invalid pose in a rasterised EMPTY cell";
+          ++rasterEmptySamples;
+        }
       }
     }
   }
@@ -175,6 +188,8 @@ TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfigur
   EXPECT_GT(emptySamples, 20000u);
   EXPECT_GT(mixedSamples, 5000u);
   EXPECT_GT(refinedSamples, 100000u);
+  EXPECT_GT(rasterFullSamples, 5000u);
+  EXPECT_GT(rasterEmptySamples, 5000u);
 }
 
 TEST(CertifiedCSpaceProperty, MixedCellsAreFewAwayFromObstacleBoundaries) {
@@ -193,6 +208,7 @@ TEST(CertifiedCSpaceProperty, MixedCellsAreFewAwayFromObstacleBoundaries) {
       dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get());
   const Se2CellGrid grid = se2CellGrid(scene.workspace, 128, 64);
   CertifiedCSpace space(checker->rigidBodyWorkspace(), grid, nullptr);
+  space.rasterise();
   EXPECT_EQ(space.stats().emptyCells + space.stats().mixedCells + space.stats().fullCells,
             grid.levelZeroCount());
   // A cell whose centre is 2 body radii plus 2 cells from every wall is EMPTY.
@@ -218,6 +234,9 @@ TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
   CertifiedCSpace cold(workspace, grid, cache);
   CertifiedCSpace warm(workspace, grid, cache);
   CertifiedCSpace uncached(workspace, grid, nullptr);
+  cold.rasterise();
+  warm.rasterise();
+  uncached.rasterise();
   EXPECT_EQ(cold.stats().layersBuilt, 1u + world.held.size());
   EXPECT_EQ(warm.stats().layersBuilt, 0u);
   EXPECT_EQ(warm.stats().layersReused, 1u + world.held.size());
@@ -228,6 +247,7 @@ TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
         ASSERT_EQ(warm.levelZeroClass(x, y, t), uncached.levelZeroClass(x, y, t));
   cache->clear();
   CertifiedCSpace again(workspace, grid, cache);
+  again.rasterise();
   EXPECT_EQ(again.stats().layersBuilt, 1u + world.held.size());
 }
 

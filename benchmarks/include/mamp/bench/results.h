@@ -13,13 +13,16 @@ namespace mamp::bench {
 
 struct RunRecord {
   bool solved = false;
-  bool provedInfeasible = false;  // PotentialField exhausted the reachable grid
+  bool provedInfeasible = false;  // PotentialField proved that no path exists
   double seconds = 0.0;
   double length = 0.0;            // raw path length, when solved
   double simplifiedLength = 0.0;  // after OMPL's simplification, when solved
   double graph = 0.0;             // planner graph states; PotentialField: expanded cells
   double potentialSeconds = 0.0;  // PotentialField: time building the potential (NF1)
   std::string status;
+  /// PotentialField: neither solved nor proved within its time or refinement limit.
+  bool notFoundAtResolution = false;
+  double cspaceSeconds = 0.0;  // PotentialField: building its certified C-space
 };
 
 struct PlannerResults {
@@ -54,12 +57,14 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& json);
 struct PlannerSummary {
   double successRate = 0.0;
   double provedInfeasibleRate = 0.0;
+  double notFoundAtResolutionRate = 0.0;
   double medianSeconds = 0.0;
   double p90Seconds = 0.0;
   double medianLength = 0.0;  // over solved runs (NaN if none)
   double medianSimplifiedLength = 0.0;
   double medianGraph = 0.0;
   double medianPotentialSeconds = 0.0;
+  double medianCSpaceSeconds = 0.0;
 };
 
 PlannerSummary summarize(const PlannerResults& results);

@@ -31,8 +31,44 @@ struct CObstacleSlice {
   std::vector<ConvexRegion> surelyHit;
 };
 
-/// `bodyPieces` in the body frame (rotations are about its origin), `obstaclePieces` in the world
-/// frame; touching counts as colliding.
+/// Builds the slices of one cell size (halfX, halfY, and an orientation interval 2 * halfTurn
+/// wide) for any orientation: what depends only on the obstacles and the size (their eroded cores)
+/// is computed once. `bodyPieces` in the body frame (rotations are about its origin),
+/// `obstaclePieces` in the world frame; touching counts as colliding.
+class CObstacleSlicer {
+ public:
+  CObstacleSlicer(std::vector<Polygon> bodyPieces, std::vector<Polygon> obstaclePieces,
+                  double halfX, double halfY, double halfTurn);
+  /// The slice of cells of this size with orientations [middle - halfTurn, middle + halfTurn].
+  CObstacleSlice slice(double middle) const;
+
+  /// A body piece turned to one orientation: what each obstacle is combined with.
+  struct TurnedPiece {
+    Polygon sweptBack;  // -(hull swept over the orientations, grown by the box)
+    Polygon coreAll;    // -(points inside for every configuration of the cell)
+    Polygon coreTurn;   // -(points inside for every orientation)
+    Polygon back;       // -(the piece at the middle orientation)
+  };
+  TurnedPiece turnedPiece(std::size_t piece, double middle) const;
+  /// Adds the regions of one (body piece, obstacle piece) pair to `out`.
+  void addPair(const TurnedPiece& turned, std::size_t piece, std::size_t obstacle,
+               CObstacleSlice& out) const;
+  /// Centres farther than this from an obstacle piece's box meet none of its regions with the
+  /// body piece (the swept hull's radius plus the box).
+  Vec2 reach(std::size_t piece) const;
+  std::size_t pieceCount() const { return body_.size(); }
+  std::size_t obstacleCount() const { return obstacles_.size(); }
+
+ private:
+  std::vector<Polygon> body_, obstacles_;
+  double halfX_, halfY_, halfTurn_;
+  Polygon box_;
+  std::vector<double> turnShift_;                    // per body piece: radius * halfTurn
+  std::vector<Polygon> obstacleBoxCores_;            // per obstacle: eroded by the box
+  std::vector<std::vector<Polygon>> obstacleCores_;  // [piece][obstacle]: by box and turn
+};
+
+/// One slice on its own (a CObstacleSlicer used once).
 CObstacleSlice cObstacleSlice(const std::vector<Polygon>& bodyPieces,
                               const std::vector<Polygon>& obstaclePieces, const CellShape& cell);
 

@@ -15,6 +15,16 @@
 
 namespace mamp {
 
+/// SE(2) whose interpolation never leaves the space's bounds: OMPL's SO(2) interpolation across
+/// the wrap can give exactly +pi, which SO(2)'s bounds [-pi, pi) refuse although it is the
+/// orientation -pi (a motion validator would then reject a free motion, and path smoothing would
+/// hand the next distance call a state out of bounds). The result is wrapped to -pi.
+class ObjectStateSpace : public ompl::base::SE2StateSpace {
+ public:
+  void interpolate(const ompl::base::State* from, const ompl::base::State* to, double t,
+                   ompl::base::State* state) const override;
+};
+
 std::shared_ptr<ompl::base::SE2StateSpace> makeObjectStateSpace(const Aabb2& workspace);
 
 Pose2 poseOf(const ompl::base::State* state);

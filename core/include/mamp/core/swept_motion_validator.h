@@ -33,8 +33,6 @@ class SweptMotionValidator : public ompl::base::MotionValidator {
   // Scratch states are recycled so that checking a motion never allocates in steady state; the
   // mutex keeps the validator safe for planners that check motions from several threads.
   ompl::base::State* borrowState() const;
-  void interpolate(const ompl::base::State* s1, const ompl::base::State* s2, double t,
-                   ompl::base::State* out) const;
   void returnState(ompl::base::State* state) const;
 
   double maxStep_;

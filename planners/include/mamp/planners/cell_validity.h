@@ -10,6 +10,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "mamp/core/ignored_values.h"
+#include "mamp/planners/cspace/zeroed_bytes.h"
 #include "mamp/planners/state_grid.h"
 
 namespace mamp::planners {
@@ -19,7 +20,7 @@ class CellValidity {
   /// `reference` gives the values the grid leaves out (a state of the query, e.g. its start).
   CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si,
                const ompl::base::State* reference)
-      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.cloneState(reference)) {
+      : grid_(grid), si_(si), known_(grid.cellCount()), probe_(si.cloneState(reference)) {
     if (const auto* ignoring =
             dynamic_cast<const IgnoredValues*>(si.getStateValidityChecker().get())) {
       const std::vector<bool> ignored = ignoring->ignoredValues();
@@ -47,7 +48,7 @@ class CellValidity {
   static constexpr std::uint8_t kUnknown = 0, kValid = 1, kInvalid = 2;
   const StateGrid& grid_;
   const ompl::base::SpaceInformation& si_;
-  std::vector<std::uint8_t> known_;
+  ZeroedBytes known_;  // kUnknown is 0
   ompl::base::State* probe_;
   std::vector<unsigned> ignoredAxes_;
   std::uint64_t checks_ = 0;

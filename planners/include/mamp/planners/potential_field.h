@@ -120,8 +120,9 @@ class PotentialField : public ompl::base::Planner {
     bool timeLimit = false;            // stopped by the termination condition
     std::uint64_t fullCells = 0, emptyCells = 0, mixedCells = 0;  // level-0 classes
     unsigned layersBuilt = 0, layersReused = 0;                   // C-space layers
-    double cspaceSeconds = 0.0;     // building (or finding) the certified space
-    double potentialSeconds = 0.0;  // preparing the potential
+    std::uint64_t cellsClassified = 0;  // cells classified one at a time (not rasterised)
+    double cspaceSeconds = 0.0;         // building (or finding) the certified space
+    double potentialSeconds = 0.0;      // preparing the potential
   };
   const Counts& counts() const { return counts_; }
   std::uint64_t expandedCells() const { return counts_.expanded; }
@@ -131,6 +132,8 @@ class PotentialField : public ompl::base::Planner {
   double potentialSeconds() const { return counts_.potentialSeconds; }
 
  protected:
+  /// The potential `auto` or the configured name stands for here; throws when it cannot work.
+  std::string potentialKind() const;
   GridPotentialPtr choosePotential() const;
   std::vector<bool> valuesTheCheckerIgnores() const;
   ompl::base::PlannerStatus solveCertified(const ompl::base::State* start,

@@ -15,9 +15,9 @@
 namespace mamp::planners {
 
 struct GridResolution {
-  unsigned positionCells = 128;  // per real-vector dimension (including SE(2)'s x and y)
-  unsigned thetaCells = 64;      // the SO(2) part of an SE(2) space
-  unsigned jointCells = 64;      // every other SO(2) (arm joints)
+  unsigned positionCells = 64;  // per real-vector dimension (including SE(2)'s x and y)
+  unsigned thetaCells = 32;     // the SO(2) part of an SE(2) space (refined where needed)
+  unsigned jointCells = 64;     // every other SO(2) (arm joints)
 };
 
 struct GridAxis {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mamp/planners/cspace/certified_cspace.h"
+#include "mamp/planners/cspace/zeroed_bytes.h"
 
 namespace mamp::planners {
 
@@ -56,7 +57,7 @@ class CellTree {
   void visitFace(const CellKey& inner, int dx, int dy, int dt, Visit& visit) const;
 
   Se2CellGrid grid_;
-  std::vector<std::uint8_t> splitLevelZero_;  // per slot: 1 when split
+  ZeroedBytes splitLevelZero_;  // per slot: 1 when split
   std::unordered_map<CellKey, std::array<CellClass, 8>, CellKeyHash> inner_;
   std::vector<CellKey> splitRoots_;
 };

@@ -1,10 +1,13 @@
 // The certified configuration space of one rigid-body query in SE(2): every cell of the grid is
 // FULL (every configuration in it collides), EMPTY (every one is collision-free) or MIXED
-// (neither is known). Level-0 cells come from bitmaps rasterised per theta slice (the fixed
-// obstacles' layer and one layer per object held still, found in a CSpaceCache when an earlier
-// query built them); finer cells, made when the planner refines, are classified one by one
-// against the same C-obstacle slices at their own size. docs/planners.md gives the soundness
-// argument; tests/planners/certified_cspace_test.cpp checks it against the validity checker.
+// (neither is known). Cells are classified two ways, both sound:
+//  - one at a time, when the search first meets them, against the C-obstacle slice of their size
+//    and orientation (regions bucketed by position, so a cell meets only the regions near it);
+//  - all level-0 cells at once, by rasterising the slices into bit rows, when a proof needs them:
+//    the fixed obstacles' layer and one layer per object held still, found in a CSpaceCache when
+//    an earlier query built them.
+// docs/planners.md gives the soundness argument; tests/planners/certified_cspace_test.cpp checks
+// both ways against the validity checker.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +19,7 @@
 #include "mamp/core/rigid_body_workspace.h"
 #include "mamp/planners/cspace/cell_key.h"
 #include "mamp/planners/cspace/cspace_cache.h"
+#include "mamp/planners/cspace/zeroed_bytes.h"
 
 namespace mamp::planners {
 
@@ -25,51 +29,67 @@ class CertifiedCSpace {
  public:
   /// `cache` may be null (nothing is kept across queries).
   CertifiedCSpace(const RigidBodyWorkspace& workspace, const Se2CellGrid& grid,
-                  const std::shared_ptr<CSpaceCache>& cache);
+                  std::shared_ptr<CSpaceCache> cache);
+  ~CertifiedCSpace();
 
   const Se2CellGrid& grid() const { return grid_; }
   std::uint32_t wordsPerRow() const { return words_; }
 
-  /// Class of a level-0 cell.
-  CellClass levelZeroClass(std::uint32_t x, std::uint32_t y, std::uint32_t t) const {
-    const std::size_t word = rowIndex(y, t) * words_ + x / 64;
-    const std::uint64_t bit = std::uint64_t{1} << (x % 64);
-    if (full_[word] & bit) return CellClass::Full;
-    return (may_[word] & bit) ? CellClass::Mixed : CellClass::Empty;
+  /// Class of a level-0 cell: from the bit rows once rasterised, else classified on its own.
+  CellClass levelZeroClass(std::uint32_t x, std::uint32_t y, std::uint32_t t) {
+    if (rasterised_) {
+      const std::size_t word = rowIndex(y, t) * words_ + x / 64;
+      const std::uint64_t bit = std::uint64_t{1} << (x % 64);
+      if (full_[word] & bit) return CellClass::Full;
+      return (may_[word] & bit) ? CellClass::Mixed : CellClass::Empty;
+    }
+    std::uint8_t& known = known_[(std::size_t{t} * grid_.cellsY + y) * grid_.cellsX + x];
+    if (!known) known = 1 + static_cast<std::uint8_t>(classifyAlone(CellKey::make(0, x, y, t)));
+    return static_cast<CellClass>(known - 1);
   }
-  /// Class of any cell; finer cells are computed (and their slices kept for this query).
+  /// Class of any cell.
   CellClass classify(const CellKey& key);
 
-  /// Bit rows of level-0 cells that are not FULL, [theta][y][word], x in bit order.
+  /// Rasterises every level-0 cell (done once); the bit rows replace the one-by-one classes.
+  void rasterise();
+  bool rasterised() const { return rasterised_; }
+  /// Bit rows of level-0 cells that are not FULL, [theta][y][word], x in bit order (rasterised).
   std::vector<std::uint64_t> passableRows() const;
   std::size_t rowIndex(std::uint32_t y, std::uint32_t t) const {
     return std::size_t{t} * grid_.cellsY + y;
   }
 
   struct Stats {
-    double seconds = 0.0;       // building or finding the layers and combining them
+    double seconds = 0.0;       // classifying: slices, cells, rasterising
     unsigned layersBuilt = 0;   // layers rasterised by this query
     unsigned layersReused = 0;  // layers found in the cache
-    std::uint64_t fullCells = 0, emptyCells = 0, mixedCells = 0;  // level 0
-    std::uint64_t refinedClassifications = 0;
+    std::uint64_t fullCells = 0, emptyCells = 0, mixedCells = 0;  // level 0, once rasterised
+    std::uint64_t cellsClassified = 0;                            // cells classified one at a time
+    unsigned slices = 0;                                          // C-obstacle slices built
   };
   const Stats& stats() const { return stats_; }
 
  private:
-  struct Slices {
-    CObstacleSlice obstacles;
-    WorkspaceSlice leaving;
-  };
-  const Slices& slicesFor(const CellKey& key);
+  struct SliceIndex;
+  CellClass classifyAlone(const CellKey& key);
+  SliceIndex& sliceFor(const CellKey& key);
 
   Se2CellGrid grid_;
   std::uint32_t words_ = 0;
   double margin_ = 0.0;
-  std::vector<Polygon> bodyPieces_;
   Aabb2 workspace_;
-  std::vector<Polygon> obstaclePieces_;  // every piece: fixed and held objects
+  std::shared_ptr<CSpaceCache> cache_;
+  std::vector<Polygon> bodyPieces_;
+  std::vector<Polygon> fixedPieces_;              // the scene's obstacles, decomposed
+  std::vector<std::vector<Polygon>> heldPieces_;  // each held object, decomposed
+  std::vector<Polygon> allPieces_;                // both
+  std::vector<Aabb2> pieceBounds_;                // of allPieces_
+  std::uint64_t layerKeyBase_ = 0;                // the body, grid and margin
+  ZeroedBytes known_;                             // level 0 one by one: 0 unknown, else 1 + class
+  bool rasterised_ = false;
   std::vector<std::uint64_t> full_, may_;
-  std::map<std::pair<unsigned, std::uint32_t>, Slices> slices_;  // (level, theta index)
+  std::map<unsigned, CObstacleSlicer> slicers_;  // per level
+  std::map<std::pair<unsigned, std::uint32_t>, std::unique_ptr<SliceIndex>> slices_;
   Stats stats_;
 };
 
