@@ -3,16 +3,20 @@
 add_library(mamp_core
   src/arm_kinematics.cpp
   src/arm_space.cpp
+  src/collinear_vertices.cpp
   src/collision.cpp
   src/convex_decomposition.cpp
+  src/decimal_grid.cpp
   src/exact_geometry.cpp
   src/goal_edit.cpp
   src/grasping.cpp
+  src/hole_splitting.cpp
   src/input_error.cpp
   src/object_space.cpp
   src/planning_spaces.cpp
   src/polygon.cpp
   src/preliminary_checks.cpp
+  src/region_union.cpp
   src/occupancy_bitmap.cpp
   src/output_file.cpp
   src/scene.cpp
