@@ -8,10 +8,16 @@ target_include_directories(mamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mamp_render PUBLIC mamp_sequencing mamp_core PkgConfig::CAIRO)
 mamp_set_warnings(mamp_render)
 
-# The OMPL.app importer (`mamp import-omplapp`): .cfg reading, mesh projection with Assimp,
-# polygon merging (Boost.Geometry for validity checks and hulls).
+# The OMPL.app importer (`mamp import-omplapp`): .cfg reading, mesh projection with Assimp
+# (merged by core's region union; Boost.Geometry for validity checks and hulls).
 add_library(mamp_import
+  import/cfg_file.cpp
+  import/mesh_footprint.cpp
+  import/omplapp_cfg.cpp
+  import/omplapp_folder.cpp
   import/omplapp_import.cpp
+  import/omplapp_path.cpp
+  import/robot_outline.cpp
 )
 target_include_directories(mamp_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mamp_import PUBLIC mamp_core PRIVATE assimp::assimp Boost::boost)

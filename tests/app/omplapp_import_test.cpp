@@ -4,6 +4,8 @@
 //                   COLLADA: Z_UP, the plane in the file's x and z, inside a node scaling by 10;
 //   hole_world.obj  the square [1,9]^2 with the hole [3,6]x[4,7], and a triangle beside it;
 //   l_robot.obj     an L of area 0.8 whose centroid lies outside it;
+//   offset_robot.obj a flat L modelled at (20, 30), far from the origin, whose vertex mean,
+//                   area centroid and bounding-box centre all differ;
 //   two_part_robot.obj, upright_wall.obj, broken.dae for the warnings and errors.
 // Expected shapes and areas are computed here from the known geometry, independently of the
 // importer's own union.
@@ -19,19 +21,19 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "app/omplapp_test_support.h"
 #include "import/omplapp_import.h"
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/input_error.h"
+#include "mamp/core/preliminary_checks.h"
 #include "mamp/core/scene_loader.h"
-#include "support/test_paths.h"
 
 namespace mamp {
 namespace {
 
 using import::importOmplApp;
 using import::projectMesh;
-using import::readOmplAppConfig;
-using import::splitHoles;
+using test::quoted;
 using test::runMamp;
 using test::sourcePath;
 using ::testing::HasSubstr;
@@ -39,10 +41,7 @@ using ::testing::HasSubstr;
 constexpr double kTight = 1e-9;
 
 std::string dataPath(const std::string& name) {
-  return sourcePath("tests/data/omplapp/" + name);
-}
-std::string quoted(const std::string& path) {
-  return "'" + path + "'";
+  return test::omplappData(name);
 }
 
 double area(const Polygon& polygon) {
@@ -80,76 +79,7 @@ void forSamples(double x0, double y0, double x1, double y1, int n,
 
 template <typename F>
 InputError expectInputError(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return InputError("", 0, 0, "");
-}
-
-// ---------------------------------------------------------------------------------------------
-// The .cfg
-
-TEST(OmplAppConfig, ReadsTheProblemAndTheTimeLimit) {
-  const auto problem = readOmplAppConfig(dataPath("u_world.cfg"));
-  EXPECT_EQ(problem.name, "UWorld");
-  EXPECT_EQ(std::filesystem::path(problem.robotMesh),
-            std::filesystem::path(dataPath("l_robot.obj")));
-  EXPECT_EQ(std::filesystem::path(problem.worldMesh),
-            std::filesystem::path(dataPath("u_world.dae")));
-  EXPECT_DOUBLE_EQ(problem.start.x, 4.4);
-  EXPECT_DOUBLE_EQ(problem.start.y, 4.0);
-  EXPECT_DOUBLE_EQ(problem.start.theta, 0.0);
-  EXPECT_DOUBLE_EQ(problem.goal.x, 5.0);
-  EXPECT_DOUBLE_EQ(problem.goal.y, 0.5);
-  EXPECT_DOUBLE_EQ(problem.volume.min.x(), 0.0);
-  EXPECT_DOUBLE_EQ(problem.volume.max.y(), 10.0);
-  ASSERT_TRUE(problem.timeLimit.has_value());
-  EXPECT_DOUBLE_EQ(*problem.timeLimit, 10.0);
-}
-
-TEST(OmplAppConfig, MissingKeyNamesTheFileTheSectionAndTheKey) {
-  const std::string cfg = dataPath("missing_start_x.cfg");
-  const InputError e = expectInputError([&] { readOmplAppConfig(cfg); });
-  EXPECT_EQ(e.file(), cfg);
-  EXPECT_EQ(e.line(), 2);  // the [problem] header
-  EXPECT_THAT(e.problem(), HasSubstr("missing key 'start.x' in [problem]"));
-}
-
-TEST(OmplAppConfig, MissingFileIsAnInputError) {
-  const std::string cfg = test::temporaryDirectory() + "/none.cfg";
-  const InputError e = expectInputError([&] { readOmplAppConfig(cfg); });
-  EXPECT_EQ(e.file(), cfg);
-  EXPECT_THAT(e.problem(), HasSubstr("no such file"));
-}
-
-TEST(OmplAppConfig, BadNumbersDuplicatesAnd3dProblemsAreRejected) {
-  const std::string dir = test::temporaryDirectory();
-  const auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(dir + "/" + name) << text;
-    return dir + "/" + name;
-  };
-  const std::string base =
-      "[problem]\nrobot = r.obj\nworld = w.obj\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\n"
-      "goal.y = 1\ngoal.theta = 0\nvolume.min.x = 0\nvolume.min.y = 0\nvolume.max.x = 5\n"
-      "volume.max.y = 5\n";
-  InputError e =
-      expectInputError([&] { readOmplAppConfig(write("nan.cfg", base + "start.x = nan\n")); });
-  EXPECT_EQ(e.line(), 13);
-  EXPECT_THAT(e.problem(), HasSubstr("expected a finite number"));
-  e = expectInputError(
-      [&] { readOmplAppConfig(write("dup.cfg", base + "start.x = 1\nstart.x = 2\n")); });
-  EXPECT_EQ(e.line(), 14);
-  EXPECT_THAT(e.problem(), HasSubstr("duplicate key 'start.x'"));
-  e = expectInputError(
-      [&] { readOmplAppConfig(write("3d.cfg", base + "start.x = 1\nstart.z = 2\n")); });
-  EXPECT_THAT(e.problem(), HasSubstr("3-D"));
-  // Without [benchmark] time_limit there is no time limit, and the name defaults to the stem.
-  const auto problem = readOmplAppConfig(write("plain.cfg", base + "start.x = 1\n"));
-  EXPECT_FALSE(problem.timeLimit.has_value());
-  EXPECT_EQ(problem.name, "plain");
+  return test::expectError(std::forward<F>(f));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -257,55 +187,12 @@ TEST(OmplAppMesh, TiltedExtrusionsMergeCompletely) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Splitting holes
-
-TEST(OmplAppSplitHoles, PiecesAreSimpleDisjointAndCoverThePolygon) {
-  // A square with three holes: two rectangles (one above the other, so one cut crosses both) and
-  // an L.
-  import::PolygonWithHoles polygon;
-  polygon.outer = rectangle(0, 0, 10, 10);
-  polygon.holes = {rectangle(1, 1, 3, 3), rectangle(1.5, 5, 2.5, 9),
-                   Polygon{{{5, 2}, {5, 8}, {6, 8}, {6, 3}, {8, 3}, {8, 2}}}};
-  const double expectedArea = 100.0 - 4.0 - 4.0 - 8.0;
-  const auto inPolygon = [&](const Vec2& p) {
-    if (!inBox(p, 0, 0, 10, 10)) return false;
-    for (const auto& hole : polygon.holes)
-      if (containsPoint(hole, p)) return false;
-    return true;
-  };
-  const auto pieces = splitHoles(polygon);
-  ASSERT_GE(pieces.size(), 2u);
-  double total = 0.0;
-  for (const auto& piece : pieces) {
-    EXPECT_FALSE(exact::polygonDefect(piece)) << *exact::polygonDefect(piece);
-    total += area(piece);
-  }
-  EXPECT_NEAR(total, expectedArea, kTight);
-  int mismatches = 0, overlaps = 0;
-  forSamples(-0.5, -0.5, 10.5, 10.5, 150, [&](const Vec2& p) {
-    int inside = 0;
-    for (const auto& piece : pieces) inside += containsPoint(piece, p) ? 1 : 0;
-    if ((inside > 0) != inPolygon(p)) ++mismatches;
-    if (inside > 1) ++overlaps;
-  });
-  EXPECT_EQ(mismatches, 0);
-  EXPECT_EQ(overlaps, 0);
-}
-
-TEST(OmplAppSplitHoles, PolygonWithoutHolesComesBackWhole) {
-  const import::PolygonWithHoles polygon{rectangle(0, 0, 2, 1), {}};
-  const auto pieces = splitHoles(polygon);
-  ASSERT_EQ(pieces.size(), 1u);
-  EXPECT_NEAR(area(pieces[0]), 2.0, kTight);
-}
-
-// ---------------------------------------------------------------------------------------------
 // Whole imports
 
 TEST(OmplAppImport, UWorldIsAFaithfulLoadableScene) {
   const std::string out = test::temporaryDirectory() + "/u.yaml";
   const auto result = importOmplApp(dataPath("u_world.cfg"), out);
-  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front().text;
   const Scene scene = loadScene(out);  // the file, read back by the scene loader
   EXPECT_EQ(scene.name, "UWorld");
   EXPECT_DOUBLE_EQ(scene.workspace.min.x(), 0.0);
@@ -329,23 +216,62 @@ TEST(OmplAppImport, UWorldIsAFaithfulLoadableScene) {
   EXPECT_EQ(robot.armsRequired, 1);
   EXPECT_NEAR(area(robot.polygon), 0.8, kTight);
   ASSERT_EQ(robot.polygon.size(), 6u);
-  for (const Vec2& corner : {Vec2(0, 0), Vec2(1.2, 0), Vec2(1.2, 0.4), Vec2(0.4, 0.4),
-                             Vec2(0.4, 1.2), Vec2(0, 1.2)}) {  // in the mesh's own frame
-    EXPECT_TRUE(std::any_of(robot.polygon.vertices.begin(), robot.polygon.vertices.end(),
-                            [&](const Vec2& v) { return (v - corner).norm() < kTight; }))
+  // The mesh's corners moved by its vertex mean, on the robot's grid (1e-6).
+  const Aabb2 meshBox{Vec2(0, 0), Vec2(1.2, 1.2)};
+  EXPECT_TRUE(meshBox.contains(result.robotCenter));
+  for (const Vec2& corner :
+       {Vec2(0, 0), Vec2(1.2, 0), Vec2(1.2, 0.4), Vec2(0.4, 0.4), Vec2(0.4, 1.2), Vec2(0, 1.2)}) {
+    EXPECT_TRUE(std::any_of(
+        robot.polygon.vertices.begin(), robot.polygon.vertices.end(),
+        [&](const Vec2& v) { return (v - (corner - result.robotCenter)).norm() < 1e-6; }))
         << corner.transpose();
   }
   // The L's centroid (0.44, 0.44) lies outside it: the grasp is a point inside instead.
   ASSERT_EQ(robot.grasps.size(), 1u);
   EXPECT_TRUE(exact::pointInPolygon(robot.grasps[0], robot.polygon));
-  EXPECT_DOUBLE_EQ(robot.initial.x, 4.4);
+  EXPECT_DOUBLE_EQ(robot.initial.x, 5.0);
   EXPECT_DOUBLE_EQ(robot.initial.y, 4.0);
   EXPECT_DOUBLE_EQ(robot.initial.theta, 0.0);
   ASSERT_TRUE(robot.goal.has_value());
   EXPECT_DOUBLE_EQ(robot.goal->x, 5.0);
-  EXPECT_DOUBLE_EQ(robot.goal->y, 0.5);
+  EXPECT_DOUBLE_EQ(robot.goal->y, 1.0);
   ASSERT_TRUE(scene.planning.node && scene.planning.node["time_limit"]);
   EXPECT_DOUBLE_EQ(scene.planning.node["time_limit"].as<double>(), 10.0);
+}
+
+TEST(OmplAppImport, RobotModelledAwayFromTheOriginIsPlacedByItsVertexMean) {
+  // OMPL.app moves the robot's mesh so that the mean of its vertices sits at the pose
+  // (RigidBodyGeometry::getRobotCenter). The mesh's six corners lie around (20, 30); their mean
+  // is (124/6, 184/6), unlike the area centroid (20.6, 30.6) or the box centre (20.75, 30.75).
+  const std::string out = test::temporaryDirectory() + "/offset.yaml";
+  const auto result = importOmplApp(dataPath("offset_robot.cfg"), out);
+  EXPECT_NEAR(result.robotCenter.x(), 124.0 / 6.0, 1e-5);  // single precision, as OMPL.app
+  EXPECT_NEAR(result.robotCenter.y(), 184.0 / 6.0, 1e-5);
+  EXPECT_TRUE(result.warnings.empty()) << result.warnings.front().text;
+  const Scene scene = loadScene(out);
+  EXPECT_EQ(scene.workspace.min, Vec2(0, 0));  // the cfg's volume, not grown
+  EXPECT_EQ(scene.workspace.max, Vec2(12, 10));
+  const MovableObject& robot = scene.objects.front();
+  const std::vector<Vec2> corners{{20, 30},     {21.5, 30},   {21.5, 30.5},
+                                  {20.5, 30.5}, {20.5, 31.5}, {20, 31.5}};
+  ASSERT_EQ(robot.polygon.size(), corners.size());
+  const Vec2 mean(124.0 / 6.0, 184.0 / 6.0);
+  for (const Vec2& corner : corners)
+    EXPECT_TRUE(std::any_of(robot.polygon.vertices.begin(), robot.polygon.vertices.end(),
+                            [&](const Vec2& v) { return (v - (corner - mean)).norm() < 2e-5; }))
+        << corner.transpose();
+  // At its start and goal the robot lies inside the hole [3,6]x[4,7] of the square obstacle.
+  for (const Pose2& pose : {robot.initial, *robot.goal}) {
+    const Polygon placed = transformed(robot.polygon, pose);
+    const Aabb2 hole{Vec2(3, 4), Vec2(6, 7)};
+    EXPECT_TRUE(exact::polygonWithinBox(placed, hole));
+    for (const auto& obstacle : scene.obstacles)
+      EXPECT_FALSE(exact::polygonsIntersect(placed, obstacle.polygon)) << obstacle.name;
+  }
+  EXPECT_TRUE(runPreliminaryChecks(SceneGeometry(scene)).passed());
+  // In the mesh's own frame (the importer's old placement) the start would lie far outside.
+  Polygon meshFrame{corners};
+  EXPECT_FALSE(scene.workspace.contains(boundingBox(transformed(meshFrame, robot.initial))));
 }
 
 TEST(OmplAppImport, HoleWorldObstaclesAreTheFootprintWithTheHoleFree) {
@@ -378,19 +304,20 @@ TEST(OmplAppImport, RobotInSeveralPartsBecomesTheirConvexHull) {
   const std::string out = test::temporaryDirectory() + "/two.yaml";
   const auto result = importOmplApp(dataPath("two_part_robot.cfg"), out);
   ASSERT_EQ(result.warnings.size(), 1u);
-  EXPECT_THAT(result.warnings[0], HasSubstr("2 separate parts"));
-  EXPECT_THAT(result.warnings[0], HasSubstr("convex hull"));
+  EXPECT_THAT(result.warnings[0].text, HasSubstr("2 separate parts"));
+  EXPECT_THAT(result.warnings[0].text, HasSubstr("convex hull"));
   EXPECT_NEAR(area(result.scene.objects[0].polygon), 1.5 * 0.5, kTight);
 }
 
 TEST(OmplAppImport, RobotReachingOutsideTheVolumeGrowsTheWorkspace) {
-  // The L at (9.5, 5) spans x up to 10.7; the cfg's volume ends at 10.
+  // The L placed by its vertex mean at (9.5, 5) spans x up to 9.5 + 1.2 - 0.505; the cfg's
+  // volume ends at 10.
   const std::string out = test::temporaryDirectory() + "/outside.yaml";
   const auto result = importOmplApp(dataPath("robot_outside.cfg"), out);
   ASSERT_EQ(result.warnings.size(), 1u);
-  EXPECT_THAT(result.warnings[0], HasSubstr("start pose reaches outside"));
+  EXPECT_THAT(result.warnings[0].text, HasSubstr("start pose reaches outside"));
   const Scene scene = loadScene(out);
-  EXPECT_NEAR(scene.workspace.max.x(), 10.7, kTight);
+  EXPECT_NEAR(scene.workspace.max.x(), 9.5 + 1.2 - result.robotCenter.x(), 1e-6);
   EXPECT_DOUBLE_EQ(scene.workspace.max.y(), 10.0);
 }
 
