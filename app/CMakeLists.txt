@@ -17,10 +17,11 @@ add_library(mamp_import
   import/omplapp_folder.cpp
   import/omplapp_import.cpp
   import/omplapp_path.cpp
+  import/omplapp_planners.cpp
   import/robot_outline.cpp
 )
 target_include_directories(mamp_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mamp_import PUBLIC mamp_core PRIVATE assimp::assimp Boost::boost)
+target_link_libraries(mamp_import PUBLIC mamp_planners mamp_core PRIVATE assimp::assimp Boost::boost)
 mamp_set_warnings(mamp_import)
 
 # The graphic simulator behind `mamp view`: a session (scene, goals, plans) served over HTTP
@@ -56,6 +57,7 @@ add_executable(mamp
   cli/check_command.cpp
   cli/commands.cpp
   cli/import_omplapp_command.cpp
+  cli/omplapp_bench.cpp
   cli/option_checks.cpp
   cli/output_checks.cpp
   cli/plan_command.cpp

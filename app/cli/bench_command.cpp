@@ -1,5 +1,6 @@
 // `mamp bench SUITE.yaml -o DIR`: runs a benchmark suite (benchmarks/suites/) and writes OMPL .log
 // files, a Planner Arena database, JSON/CSV data, a markdown report and plots into DIR.
+// `mamp bench PROBLEM.cfg -o DIR` runs an OMPL.app problem's own benchmark (cli/omplapp_bench.h).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -13,6 +14,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/omplapp_bench.h"
 #include "cli/option_checks.h"
 #include "import/omplapp_import.h"
 #include "mamp/bench/report.h"
@@ -50,7 +52,10 @@ class BenchCommand : public Command {
     return "Run a benchmark suite and write logs, a database, a report and plots";
   }
   void configure(CLI::App& app) override {
-    app.add_option("suite", suitePath_, "Suite file (benchmarks/suites/*.yaml)")->required();
+    app.add_option("suite", suitePath_,
+                   "Suite file (benchmarks/suites/*.yaml), or an OMPL.app problem (.cfg): its "
+                   "[benchmark] settings and [planner] list, with pf added")
+        ->required();
     app.add_option("-o,--output", output_, "Output folder (created)")->required();
     app.add_option("--omplapp", omplapp_,
                    "Folder of OMPL.app problems (.cfg with their meshes) to include");
@@ -68,17 +73,26 @@ class BenchCommand : public Command {
 
   int run() override {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const bench::Suite suite = bench::loadSuite(suitePath_);
+    std::optional<CfgBenchmark> cfg;
+    if (fs::path(suitePath_).extension() == ".cfg") {
+      if (!omplapp_.empty())
+        throw InputError("--omplapp", 0, 0, "names OMPL.app problems for a suite, not for a .cfg");
+      // Checking the cfg's planners constructs some: seed OMPL first, as for a suite.
+      ompl::RNG::setSeed(bench::Suite{}.seed);
+      cfg = prepareCfgBenchmark(suitePath_, output_, runs_.has_value(), timeLimit_.has_value());
+      for (const auto& warning : cfg->warnings) std::cerr << warning << "\n";
+    }
+    const bench::Suite suite = cfg ? cfg->suite : bench::loadSuite(suitePath_);
     // Before any planner exists, or the seed would not make runs repeat.
-    ompl::RNG::setSeed(suite.seed);
+    if (!cfg) ompl::RNG::setSeed(suite.seed);
     bench::RunOptions options;
     options.outputDir = output_;
     options.omplappDir = omplapp_;
     options.runs = runs_;
     options.timeLimit = timeLimit_;
     options.progress = !quiet_;
-    options.extraQueries = [this](const bench::Suite& s, const std::string& dir) {
-      return omplappQueries(s, dir, output_);
+    options.extraQueries = [this, &cfg](const bench::Suite& s, const std::string& dir) {
+      return cfg ? cfg->queries : omplappQueries(s, dir, output_);
     };
     if (shard_) std::tie(options.shardIndex, options.shardCount) = bench::parseShard(*shard_);
     if (merge_ && shard_) throw InputError("--merge", 0, 0, "merges every shard: drop --shard");

@@ -34,9 +34,13 @@ int objectNamed(const Suite& suite, const Scene& scene, const std::string& name)
 }
 
 BenchQuery finish(BenchQuery q) {
+  // The validity checker keeps the scene's clearance (half a collision step for an object).
+  const std::string why =
+      " (it collides, reaches outside the workspace, or comes closer than the clearance)";
   if (!q.si->isValid(q.start->get()))
-    throw InputError(q.label, 0, 0, "the query's start is invalid");
-  if (!q.si->isValid(q.goal->get())) throw InputError(q.label, 0, 0, "the query's goal is invalid");
+    throw InputError(q.label, 0, 0, "the query's start is invalid" + why);
+  if (!q.si->isValid(q.goal->get()))
+    throw InputError(q.label, 0, 0, "the query's goal is invalid" + why);
   q.experiment = experimentName(q.label);
   return q;
 }

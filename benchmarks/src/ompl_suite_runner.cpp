@@ -1,6 +1,9 @@
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -56,6 +59,44 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   return r;
 }
 
+/// The suite's objective on the query's space, or nullptr for the planners' own defaults.
+ob::OptimizationObjectivePtr objectiveFor(const Suite& suite, const ob::SpaceInformationPtr& si) {
+  ob::OptimizationObjectivePtr objective;
+  if (suite.objective == "length")
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  else if (suite.objective == "mechanical_work")
+    objective = std::make_shared<ob::MechanicalWorkOptimizationObjective>(si);
+  else if (suite.objective == "max_min_clearance")
+    objective = std::make_shared<ob::MaximizeMinClearanceObjective>(si);
+  else if (!suite.objective.empty())
+    throw InputError(suite.file, 0, 0, "unknown objective '" + suite.objective + "'");
+  if (objective && suite.objectiveThreshold)
+    objective->setCostThreshold(ob::Cost(*suite.objectiveThreshold));
+  if (!objective && suite.firstSolution) {
+    // A plain path-length objective whose threshold any path meets: anytime planners stop at
+    // their first solution instead of spending the whole time limit improving it.
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  }
+  return objective;
+}
+
+std::string describeObjective(const Suite& suite) {
+  std::ostringstream threshold;
+  if (suite.objectiveThreshold)
+    threshold << *suite.objectiveThreshold;
+  else
+    threshold << "OMPL's default";
+  if (!suite.objective.empty())
+    return "objective " + suite.objective + ", cost threshold " + threshold.str() +
+           " (anytime planners run until they reach it or the time limit)";
+  if (suite.firstSolution)
+    return "first solution (path length with cost threshold infinity; BIT*'s "
+           "stop_on_each_solution_improvement)";
+  return "no objective: each planner's default, as OMPL.app's benchmark sets none (planners "
+         "that optimise path length then run until the time limit)";
+}
+
 }  // namespace
 
 std::pair<int, int> parseShard(const std::string& text) {
@@ -93,6 +134,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   results.kind = "ompl";
   results.runs = runs;
   results.timeLimit = timeLimit;
+  results.memoryLimit = suite.memoryLimit;
+  results.objective = describeObjective(suite);
   results.seed = suite.seed;
   if (options.shardCount > 1)
     results.shard =
@@ -104,19 +147,20 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   for (std::size_t index : mine) {
     BenchQuery& query = queries[index];
     og::SimpleSetup setup(query.si);
-    setup.setStartAndGoalStates(*query.start, *query.goal);
-    if (suite.firstSolution) {
-      // A plain path-length objective whose threshold any path meets: anytime planners stop at
-      // their first solution instead of spending the whole time limit improving it.
-      auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(query.si);
-      objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-      setup.setOptimizationObjective(objective);
-    }
+    setup.setStartAndGoalStates(*query.start, *query.goal, query.goalThreshold);
+    if (auto objective = objectiveFor(suite, query.si)) setup.setOptimizationObjective(objective);
     ot::Benchmark benchmark(setup, query.experiment);
     std::vector<ob::PlannerPtr> planners;
     std::vector<std::string> unsupported(suite.planners.size());
     for (std::size_t i = 0; i < suite.planners.size(); ++i) {
       const auto& p = suite.planners[i];
+      if (!p.notRun.empty()) {
+        unsupported[i] = p.notRun;
+        planners.push_back(nullptr);
+        for (std::size_t r = 0; r < static_cast<std::size_t>(runs); ++r)
+          progress.step(query.experiment);
+        continue;
+      }
       // Some planners refuse some spaces at setup (BIT*'s informed sampler wants RealVector, SE(2)
       // or SE(3), not an arm's SO(2) joints): such a planner is reported, not run.
       try {
@@ -134,7 +178,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       }
       ob::PlannerPtr planner = planners::createPlanner(p.spec, query.si);
       planner->setName(plannerName(p.label));
-      if (suite.firstSolution && planner->params().hasParam("stop_on_each_solution_improvement"))
+      if (suite.firstSolution && suite.objective.empty() &&
+          planner->params().hasParam("stop_on_each_solution_improvement"))
         planner->params().setParam("stop_on_each_solution_improvement", "1");
       benchmark.addPlanner(planner);
       planners.push_back(planner);

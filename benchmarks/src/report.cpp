@@ -73,17 +73,22 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   std::ostringstream md;
   md << "# Benchmark `" << results.suite << "`\n\n"
      << "- runs per planner and query: " << results.runs << "; time limit " << results.timeLimit
-     << " s per run; seed " << results.seed
-     << (results.shard.empty() ? "" : "; shard " + results.shard) << "\n"
+     << " s per run"
+     << (results.memoryLimit > 0 ? "; memory limit " + fixed(results.memoryLimit, 0) + " MB" : "")
+     << "; seed " << results.seed << (results.shard.empty() ? "" : "; shard " + results.shard)
+     << "\n"
      << "- machine: " << std::thread::hardware_concurrency() << " hardware threads; OMPL "
      << OMPL_MAJOR_VERSION << "." << OMPL_MINOR_VERSION << "." << OMPL_PATCH_VERSION << "\n"
      << "- every planner shares one SpaceInformation per query (same state space, validity checker "
         "and "
         "collision step); OMPL planners run at their defaults (SelfConfig picks ranges) unless "
-        "listed "
-        "below; anytime planners are stopped at their first solution (cost threshold infinity, and "
-        "BIT*'s "
-        "stop_on_each_solution_improvement)\n"
+        "listed below\n"
+     << "- runs end at: "
+     << (results.objective.empty()
+             ? "first solution (path length with cost threshold infinity; BIT*'s "
+               "stop_on_each_solution_improvement)"
+             : results.objective)
+     << "\n"
      << "- times include each planner's own precomputation (PF: its potential); 'solved' means an "
         "exact "
         "solution; PotentialField's 'proved infeasible' means it expanded every reachable cell of "
@@ -151,6 +156,10 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
         always += s.successRate >= 1.0;
         successSum += s.successRate;
         medians.push_back(s.medianSeconds);
+      }
+      if (medians.empty()) {  // listed (an OMPL.app cfg's planner mamp cannot run), never run
+        md << "| " << first.label << " | not run | | | |\n";
+        continue;
       }
       const double ratio =
           pfLabel.empty() ? std::nan("")

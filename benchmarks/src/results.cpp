@@ -70,9 +70,14 @@ nlohmann::json toJson(const SuiteResults& results) {
     }
     queries.push_back({{"label", q.label}, {"log", q.logFile}, {"planners", planners}});
   }
-  return {{"suite", results.suite}, {"kind", results.kind},
-          {"runs", results.runs},   {"time_limit", results.timeLimit},
-          {"seed", results.seed},   {"shard", results.shard},
+  return {{"suite", results.suite},
+          {"kind", results.kind},
+          {"runs", results.runs},
+          {"time_limit", results.timeLimit},
+          {"memory_limit", results.memoryLimit},
+          {"objective", results.objective},
+          {"seed", results.seed},
+          {"shard", results.shard},
           {"queries", queries}};
 }
 
@@ -82,6 +87,8 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
   results.kind = j.at("kind").get<std::string>();
   results.runs = j.at("runs").get<int>();
   results.timeLimit = j.at("time_limit").get<double>();
+  results.memoryLimit = j.value("memory_limit", 0.0);
+  results.objective = j.value("objective", "");
   results.seed = j.at("seed").get<unsigned>();
   results.shard = j.at("shard").get<std::string>();
   for (const auto& q : j.at("queries")) {

@@ -2,6 +2,7 @@
 // one SpaceInformation per query, identical for every planner that runs it.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ struct BenchQuery {
   SceneGeometryPtr geometry;
   ompl::base::SpaceInformationPtr si;
   std::shared_ptr<ompl::base::ScopedState<>> start, goal;
+  /// How close to the goal state a solution must end (SimpleSetup's default: machine epsilon;
+  /// OMPL.app problems: their `threshold`, 1e-6 by default).
+  double goalThreshold = std::numeric_limits<double>::epsilon();
 };
 
 /// Every query of the suite: its listed queries, its random worlds, and the OMPL.app problems

@@ -42,6 +42,8 @@ struct SuiteResults {
   std::string kind;  // "ompl"
   int runs = 0;
   double timeLimit = 0.0;
+  double memoryLimit = 0.0;  // MB per run (OMPL's Benchmark stops a planner past it)
+  std::string objective;     // how runs end: first solution, an objective, or the defaults
   unsigned seed = 0;
   std::string shard;  // "k/N", or "" for the whole suite
   std::vector<QueryResults> queries;

@@ -14,6 +14,7 @@ namespace mamp::bench {
 struct BenchPlanner {
   std::string label;
   planners::PlannerSpec spec;
+  std::string notRun;  // when not empty: listed in the report as not run, for this reason
 };
 
 /// One path query. Object queries move `object` with `atGoal` at their goals and the rest at
@@ -67,6 +68,11 @@ struct Suite {
   unsigned seed = 1;
   bool simplify = true;
   bool firstSolution = true;  // anytime planners stop at their first solution
+  /// An optimization objective for every query instead (OMPL.app cfgs): "length",
+  /// "max_min_clearance" or "mechanical_work", with its cost threshold (OMPL's default when
+  /// absent). With neither this nor first_solution the planners use their own defaults.
+  std::string objective;
+  std::optional<double> objectiveThreshold;
   std::vector<BenchPlanner> planners;
   std::vector<QuerySpec> queries;
   RandomWorlds randomWorlds;
