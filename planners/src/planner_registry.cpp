@@ -2,71 +2,25 @@
 
 #include <algorithm>
 #include <cctype>
+#include <deque>
+#include <mutex>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/planners/est/BiEST.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/est/ProjEST.h>
-#include <ompl/geometric/planners/fmt/BFMT.h>
-#include <ompl/geometric/planners/fmt/FMT.h>
-#include <ompl/geometric/planners/informedtrees/ABITstar.h>
-#include <ompl/geometric/planners/informedtrees/AITstar.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
-#include <ompl/geometric/planners/pdst/PDST.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/LazyPRMstar.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/prm/PRMstar.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-#include <ompl/geometric/planners/rrt/LazyRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/TRRT.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
-#include <ompl/geometric/planners/stride/STRIDE.h>
-#include <ompl/util/Exception.h>
 
+#include "builtin_planners.h"
+#include "guarded_planner.h"
 #include "mamp/core/input_error.h"
 #include "mamp/planners/param_value_check.h"
-#include "mamp/planners/potential_field.h"
 
 namespace mamp::planners {
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 namespace {
-
-template <typename P>
-PlannerEntry entry(std::string name, std::string description, bool anytime = false) {
-  return {
-      std::move(name), std::move(description), anytime,
-      [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); }};
-}
-
-/// BIT* and ABIT* default to k-nearest graphs, under which OMPL insists on a "k" name prefix.
-template <typename P>
-PlannerEntry kNearestEntry(std::string name, std::string description) {
-  return {name, std::move(description), true,
-          [name](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
-            return std::make_shared<P>(si, "k" + name);
-          }};
-}
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
   return s;
-}
-
-std::vector<std::string> names() {
-  std::vector<std::string> out;
-  for (const auto& e : plannerEntries()) out.push_back(e.name);
-  return out;
 }
 
 std::string joined(const std::vector<std::string>& items) {
@@ -79,61 +33,184 @@ std::string joined(const std::vector<std::string>& items) {
   throw InputError(where.file, where.line, where.column, problem);
 }
 
+/// One table of entries with their origins. A deque, so that the entries findPlanner hands out
+/// stay where they are when more are registered.
+template <typename Entry>
+struct Table {
+  struct Record {
+    Entry entry;
+    Origin origin;
+  };
+  std::deque<Record> records;
+  std::mutex mutex;
+
+  explicit Table(std::vector<Entry> builtIn) {
+    for (auto& e : builtIn) records.push_back({std::move(e), Origin::builtIn()});
+  }
+
+  const Record* find(const std::string& name) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& r : records)
+      if (r.entry.name == name) return &r;
+    const std::string wanted = lower(name);
+    for (const auto& r : records)
+      if (lower(r.entry.name) == wanted) return &r;
+    return nullptr;
+  }
+
+  std::vector<Entry> entries() {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::vector<Entry> out;
+    for (const auto& r : records) out.push_back(r.entry);
+    return out;
+  }
+};
+
+Table<PlannerEntry>& planners() {
+  static Table<PlannerEntry> table(builtInPlanners());
+  return table;
+}
+
+Table<PotentialEntry>& potentials() {
+  static Table<PotentialEntry> table(builtInPotentials());
+  return table;
+}
+
+std::string canonicalPlannerName(const std::string& name) {
+  return name == "PotentialField" ? std::string("pf") : name;
+}
+
+/// Names go into YAML keys, command lines and Planner Arena's tables.
+std::string malformedName(const std::string& name, const char* what) {
+  if (name.empty()) return std::string("a ") + what + " needs a name";
+  for (unsigned char c : name)
+    if (!std::isalnum(c) && c != '_' && c != '-' && c != '.')
+      return std::string(what) + " name '" + name +
+             "' may only hold letters, digits, '_', '-' and '.'";
+  return "";
+}
+
+template <typename Entry>
+std::string nameProblem(Table<Entry>& table, const std::string& name, const char* what) {
+  if (std::string malformed = malformedName(name, what); !malformed.empty()) return malformed;
+  const auto* taken = table.find(name);
+  if (!taken && std::string(what) == "planner" && lower(name) == "potentialfield")
+    taken = table.find("pf");
+  if (!taken) return "";
+  const std::string other = taken->entry.name == name ? "" : " as '" + taken->entry.name + "'";
+  if (taken->origin.kind == Origin::Kind::BuiltIn)
+    return std::string(what) + " '" + name + "' is built in" + other;
+  return std::string(what) + " '" + name + "' is already registered" + other + " by " +
+         (taken->origin.kind == Origin::Kind::Plugin ? taken->origin.describe() : "this program");
+}
+
 }  // namespace
 
-// Left out on purpose: LBTRRT and SST only publish their solution when the time limit ends (so
-// they cannot be stopped at a first solution), and SST rarely lands exactly on a goal state.
-const std::vector<PlannerEntry>& plannerEntries() {
-  static const std::vector<PlannerEntry> entries = {
-      entry<PotentialField>(
-          "pf", "PotentialField: best-first search of a grid ordered by a potential (this paper)"),
-      entry<og::RRT>("RRT", "Rapidly-exploring random tree"),
-      entry<og::RRTConnect>("RRTConnect", "Bidirectional RRT with greedy connection"),
-      entry<og::RRTstar>("RRTstar", "Asymptotically optimal RRT", true),
-      entry<og::InformedRRTstar>("InformedRRTstar", "RRT* sampling the informed subset", true),
-      entry<og::LazyRRT>("LazyRRT", "RRT checking edges only on a candidate solution"),
-      entry<og::TRRT>("TRRT", "Transition-based RRT (cost maps)"),
-      entry<og::BiTRRT>("BiTRRT", "Bidirectional transition-based RRT"),
-      entry<og::PRM>("PRM", "Probabilistic roadmap (checks for a solution in a second thread)"),
-      entry<og::PRMstar>("PRMstar", "Asymptotically optimal PRM", true),
-      entry<og::LazyPRM>("LazyPRM", "PRM checking edges only on a candidate solution"),
-      entry<og::LazyPRMstar>("LazyPRMstar", "Asymptotically optimal LazyPRM", true),
-      entry<og::KPIECE1>("KPIECE1", "Kinodynamic planning by interior-exterior cell exploration"),
-      entry<og::BKPIECE1>("BKPIECE1", "Bidirectional KPIECE"),
-      entry<og::LBKPIECE1>("LBKPIECE1", "Lazy bidirectional KPIECE"),
-      entry<og::EST>("EST", "Expansive space trees"),
-      entry<og::BiEST>("BiEST", "Bidirectional EST"),
-      entry<og::ProjEST>("ProjEST", "EST on a projection grid"),
-      entry<og::SBL>("SBL", "Single-query bidirectional lazy planner"),
-      kNearestEntry<og::BITstar>("BITstar", "Batch informed trees"),
-      kNearestEntry<og::ABITstar>("ABITstar", "Advanced batch informed trees"),
-      entry<og::AITstar>("AITstar", "Adaptively informed trees", true),
-      entry<og::FMT>("FMT", "Fast marching tree (fixed number of samples)"),
-      entry<og::BFMT>("BFMT", "Bidirectional fast marching tree"),
-      entry<og::PDST>("PDST", "Path-directed subdivision tree"),
-      entry<og::STRIDE>("STRIDE", "Search tree with resolution-independent density estimation"),
-  };
-  return entries;
+std::string Origin::describe() const {
+  switch (kind) {
+    case Kind::BuiltIn:
+      return "built in";
+    case Kind::Program:
+      return "registered by this program";
+    case Kind::Plugin:
+      break;
+  }
+  return "plugin " + plugin;
+}
+
+std::string Origin::place() const {
+  switch (kind) {
+    case Kind::BuiltIn:
+      return "mamp";
+    case Kind::Program:
+      return "registerPlanner";
+    case Kind::Plugin:
+      break;
+  }
+  return plugin;
+}
+
+std::vector<PlannerEntry> plannerEntries() {
+  return planners().entries();
 }
 
 const PlannerEntry* findPlanner(const std::string& name) {
-  const std::string wanted = lower(name == "PotentialField" ? std::string("pf") : name);
-  for (const auto& e : plannerEntries())
-    if (e.name == name) return &e;
-  for (const auto& e : plannerEntries())
-    if (lower(e.name) == wanted) return &e;
-  return nullptr;
+  const auto* record = planners().find(canonicalPlannerName(name));
+  return record ? &record->entry : nullptr;
+}
+
+Origin plannerOrigin(const std::string& name) {
+  const auto* record = planners().find(canonicalPlannerName(name));
+  return record ? record->origin : Origin::program();
+}
+
+std::string plannerNameProblem(const std::string& name) {
+  return nameProblem(planners(), name, "planner");
+}
+
+std::string potentialNameProblem(const std::string& name) {
+  return nameProblem(potentials(), name, "potential");
+}
+
+void registerPlanner(PlannerEntry entry, const Origin& origin) {
+  std::string problem = plannerNameProblem(entry.name);
+  if (problem.empty() && !entry.make) problem = "planner '" + entry.name + "' has no factory";
+  if (!problem.empty()) throw InputError(origin.place(), 0, 0, problem);
+  auto& table = planners();
+  std::lock_guard<std::mutex> lock(table.mutex);
+  table.records.push_back({std::move(entry), origin});
+}
+
+void registerPotential(PotentialEntry entry, const Origin& origin) {
+  std::string problem = potentialNameProblem(entry.name);
+  if (problem.empty() && !entry.make) problem = "potential '" + entry.name + "' has no factory";
+  if (!problem.empty()) throw InputError(origin.place(), 0, 0, problem);
+  auto& table = potentials();
+  std::lock_guard<std::mutex> lock(table.mutex);
+  table.records.push_back({std::move(entry), origin});
+}
+
+std::vector<PotentialEntry> potentialEntries() {
+  return potentials().entries();
+}
+
+const PotentialEntry* findPotential(const std::string& name) {
+  const auto* record = potentials().find(name);
+  return record && record->origin.kind != Origin::Kind::BuiltIn ? &record->entry : nullptr;
+}
+
+Origin potentialOrigin(const std::string& name) {
+  const auto* record = potentials().find(name);
+  return record ? record->origin : Origin::program();
 }
 
 ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformationPtr& si) {
   const PlannerEntry* found = findPlanner(spec.type);
   if (!found) {
-    const std::string near = nearestName(spec.type, names());
+    std::vector<std::string> names;
+    for (const auto& e : plannerEntries()) names.push_back(e.name);
+    const std::string near = nearestName(spec.type, names);
     fail(spec.where, "unknown planner '" + spec.type + "'" +
                          (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                         ". Valid planners: " + joined(names()));
+                         ". Valid planners: " + joined(names));
   }
-  ob::PlannerPtr planner = found->make(si);
+  const Origin origin = plannerOrigin(found->name);
+  ob::PlannerPtr planner;
+  const auto factoryFailed = [&](const std::string& why) {
+    throw InputError(origin.place(), 0, 0,
+                     "planner '" + found->name + "' (" + origin.describe() + "): " + why);
+  };
+  try {
+    planner = found->make(si);
+  } catch (const std::exception& e) {
+    factoryFailed(std::string("its factory threw: ") + e.what());
+  } catch (...) {
+    factoryFailed("its factory threw an exception that is not a std::exception");
+  }
+  if (!planner) factoryFailed("its factory returned no planner");
+  if (origin.kind != Origin::Kind::BuiltIn)
+    planner = std::make_shared<GuardedPlanner>(std::move(planner), found->name, origin);
+
   ob::ParamSet& params = planner->params();
   for (const auto& setting : spec.params) {
     if (!params.hasParam(setting.key)) {
@@ -155,6 +232,8 @@ ob::PlannerPtr createPlanner(const PlannerSpec& spec, const ob::SpaceInformation
       accepted = params.setParam(setting.key, setting.value);
     } catch (const std::exception& e) {
       why = std::string(": ") + e.what();
+    } catch (...) {
+      why = ": its setter threw an exception that is not a std::exception";
     }
     if (!accepted) {
       fail(setting.where, "planner " + found->name + " refuses " + setting.key + " = '" +
