@@ -1,12 +1,14 @@
 #include "mamp/planners/planning_config.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 #include <sstream>
 
 #include "mamp/core/input_error.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/planners/planner_registry.h"
+#include "mamp/planners/plugin_loader.h"
 
 namespace mamp::planners {
 
@@ -16,12 +18,24 @@ SourceLocation locationOf(const YamlReader& reader, const YAML::Node& node) {
   if (mark.is_null()) return {reader.file(), 0, 0};
   return {reader.file(), mark.line + 1, mark.column + 1};
 }
+
+/// `plugins: [PATH, ...]`: each path relative to the folder of the file that names it.
+void readPlugins(const YamlReader& reader, const YAML::Node& node, PlanningConfig& config) {
+  reader.expectSequence(node, "plugins (a list of plugin files)");
+  const std::filesystem::path folder = std::filesystem::path(reader.file()).parent_path();
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::filesystem::path named = reader.string(node[i], "a plugin path");
+    const std::string path = named.is_absolute() ? named.string() : (folder / named).string();
+    loadPlugin(path, locationOf(reader, node[i]));
+    config.plugins.push_back(path);
+  }
+}
 }  // namespace
 
 const std::vector<std::string>& planningConfigKeys() {
   static const std::vector<std::string> keys = {"object_planner", "arm_planner",    "time_limit",
                                                 "seed",           "collision_step", "clearance",
-                                                "simplify"};
+                                                "simplify",       "plugins"};
   return keys;
 }
 
@@ -94,6 +108,8 @@ void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, Planni
   std::vector<std::string> allowed = planningConfigKeys();
   allowed.insert(allowed.end(), laterKeys.begin(), laterKeys.end());
   reader.expectMapping(node, "the planning configuration", allowed);
+  // First: the planner keys may name what the plugins add.
+  if (const auto n = node["plugins"]) readPlugins(reader, n, config);
   if (const auto n = node["object_planner"])
     config.objectPlanner = readPlannerSpec(reader, n, "object_planner");
   if (const auto n = node["arm_planner"])

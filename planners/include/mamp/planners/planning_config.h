@@ -24,7 +24,8 @@ struct PlanningConfig {
   double clearance = -1.0;            // < 0: half the collision step
   SourceLocation collisionStepWhere;  // where they were set, for errors against the workspace
   SourceLocation clearanceWhere;
-  bool simplify = true;  // shortcut paths after planning
+  bool simplify = true;              // shortcut paths after planning
+  std::vector<std::string> plugins;  // the plugins named by `plugins:` keys, loaded when read
 };
 
 /// The collision step and clearance in effect for a workspace.
@@ -36,6 +37,8 @@ const std::vector<std::string>& planningConfigKeys();
 
 /// Applies the settings in `node` (a planning mapping; null is empty) on top of `config`. Keys in
 /// `laterKeys` belong to a later stage and are left alone; any other unknown key is an error.
+/// The plugins a `plugins:` list names (paths relative to the reader's file) are loaded at once,
+/// so that the planners they add can be named; a bad one is an error at its place in the list.
 void readPlanningConfig(const YamlReader& reader, const YAML::Node& node, PlanningConfig& config,
                         const std::vector<std::string>& laterKeys = {});
 
