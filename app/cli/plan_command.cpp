@@ -103,12 +103,13 @@ class PlanCommand : public Command {
               << std::setprecision(2) << ", " << plan.frames.size() << " frames\n";
 
     const ValidationReport report = validatePlan(scene, plan);
-    if (!output_.empty()) {
+    if (!output_.empty() && report.valid()) {  // an invalid plan is never written
       writePlan(plan, scene, output_);
       std::cout << "wrote       " << output_ << "\n";
     }
     if (!report.valid()) {
-      std::cout << "the plan FAILS validation (a bug in mamp; please report it): "
+      std::cout << "the plan FAILS validation (a bug in mamp; please report it), so it is not "
+                   "written: "
                 << report.summary() << "\n";
       for (std::size_t i = 0; i < std::min<std::size_t>(20, report.violations.size()); ++i)
         std::cout << "  " << formatViolation(report.violations[i]) << "\n";

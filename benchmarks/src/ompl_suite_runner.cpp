@@ -1,12 +1,14 @@
 #include <filesystem>
 #include <limits>
 
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include "mamp/bench/suite_runner.h"
 #include "mamp/core/input_error.h"
+#include "mamp/planners/path_check.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
 #include "progress_bar.h"
@@ -37,11 +39,26 @@ double number(const ot::Benchmark::RunProperties& run, const std::string& key) {
   }
 }
 
+/// Every path a planner returns is checked as solvePathQuery checks it (planners/path_check.h).
+void recordPathCheck(const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+  const auto& pdef = planner->getProblemDefinition();
+  const auto* goal = dynamic_cast<const ob::GoalState*>(pdef->getGoal().get());
+  const bool accepted =
+      pdef->hasExactSolution() && goal && pdef->getStartStateCount() > 0 &&
+      !planners::pathProblem(*planner->getSpaceInformation(), pdef->getSolutionPath().get(),
+                             pdef->getStartState(0), goal->getState());
+  run["path accepted BOOLEAN"] = accepted ? "1" : "0";
+}
+
 RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   RunRecord r;
   // OMPL counts approximate solutions as solved; only exact ones are solutions here.
   const int status = static_cast<int>(number(run, "status ENUM"));
-  r.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+  // Only paths that pass the check of planners/path_check.h count (a plugin's planner may lie).
+  const bool rejected = status == ob::PlannerStatus::EXACT_SOLUTION &&
+                        !(number(run, "correct solution BOOLEAN") > 0.5 &&
+                          number(run, "path accepted BOOLEAN") > 0.5);
+  r.solved = status == ob::PlannerStatus::EXACT_SOLUTION && !rejected;
   r.provedInfeasible = number(run, "proved infeasible BOOLEAN") > 0.5;
   r.seconds = number(run, "time REAL");
   r.length = r.solved ? number(run, "solution length REAL") : 0.0;
@@ -50,8 +67,9 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   r.graph = run.count("expanded cells INTEGER") ? number(run, "expanded cells INTEGER")
                                                 : number(run, "graph states INTEGER");
   r.potentialSeconds = number(run, "nf1 time REAL");
-  r.status = r.provedInfeasible
-                 ? "proved infeasible"
+  r.status = r.provedInfeasible ? "proved infeasible"
+             : rejected
+                 ? "rejected path"
                  : ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(status)).asString();
   return r;
 }
@@ -143,6 +161,7 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       progress.step(query.experiment + " " + planner->getName());
     });
     benchmark.setPostRunEvent([](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+      recordPathCheck(planner, run);
       if (const auto* pf = dynamic_cast<const planners::PotentialField*>(planner.get())) {
         run["expanded cells INTEGER"] = std::to_string(pf->expandedCells());
         run["nf1 time REAL"] = std::to_string(pf->potentialSeconds());

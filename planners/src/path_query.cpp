@@ -11,6 +11,7 @@
 #include <ompl/util/Exception.h>
 
 #include "mamp/core/input_error.h"
+#include "mamp/planners/path_check.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
 
@@ -71,6 +72,7 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
   }
 
   if (outcome.solved) {
+    checkReturnedPath(*si, pdef->getSolutionPath(), start, goal, spec);  // throws if unsound
     outcome.rawPath =
         std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
     outcome.rawLength = outcome.rawPath->length();
