@@ -14,6 +14,7 @@
 #include "cli/command.h"
 #include "cli/exit_codes.h"
 #include "cli/option_checks.h"
+#include "cli/planning_options.h"
 #include "import/omplapp_import.h"
 #include "mamp/bench/report.h"
 #include "mamp/bench/suite_runner.h"
@@ -64,10 +65,12 @@ class BenchCommand : public Command {
                  "Only merge the shards' results already in the output folder into one report");
     app.add_flag("--no-plots", noPlots_, "Do not draw PNG plots");
     app.add_flag("-q,--quiet", quiet_, "No progress bar");
+    plugins_.addTo(app);
   }
 
   int run() override {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    plugins_.load();  // before the suite, whose planners may be theirs
     const bench::Suite suite = bench::loadSuite(suitePath_);
     // Before any planner exists, or the seed would not make runs repeat.
     ompl::RNG::setSeed(suite.seed);
@@ -203,6 +206,7 @@ class BenchCommand : public Command {
     return std::string(MAMP_SOURCE_DIR) + "/benchmarks/plot_results.py";
   }
 
+  PluginOptions plugins_;
   std::string suitePath_;
   std::string output_;
   std::string omplapp_;

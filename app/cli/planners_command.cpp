@@ -1,4 +1,5 @@
-// `mamp planners`: every registry planner with its parameters and their defaults.
+// `mamp planners`: every registry planner with its parameters and their defaults, where each
+// planner that is not built in comes from, and the potentials pf's `potential` key can name.
 #include <iostream>
 #include <memory>
 
@@ -7,6 +8,7 @@
 
 #include "cli/command.h"
 #include "cli/exit_codes.h"
+#include "cli/planning_options.h"
 #include "mamp/planners/planner_registry.h"
 
 namespace mamp::cli {
@@ -21,9 +23,11 @@ class PlannersCommand : public Command {
   std::string summary() const override { return "List the planners and their parameters"; }
   void configure(CLI::App& app) override {
     app.add_flag("--names", namesOnly_, "Print the names only");
+    plugins_.addTo(app);
   }
   int run() override {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // BIT* warns about its own default name
+    plugins_.load();
     // Parameters are the same for any space; show them on a plain SE(2) space.
     auto space = std::make_shared<ob::SE2StateSpace>();
     ob::RealVectorBounds bounds(2);
@@ -41,7 +45,10 @@ class PlannersCommand : public Command {
       std::cout << entry.name
                 << (entry.anytime ? "  [anytime: stopped at first solution in mamp]" : "") << "\n  "
                 << entry.description << "\n";
-      const auto planner = entry.make(si);
+      if (const auto origin = planners::plannerOrigin(entry.name);
+          origin.kind != planners::Origin::Kind::BuiltIn)
+        std::cout << "  from " << origin.describe() << "\n";
+      const auto planner = planners::createPlanner(planners::PlannerSpec(entry.name), si);
       std::map<std::string, std::string> values;
       planner->params().getParams(values);
       for (const auto& [key, value] : values) {
@@ -50,10 +57,23 @@ class PlannersCommand : public Command {
                   << "\n";
       }
     }
+    if (!namesOnly_) printPotentials();
     return kSuccess;
   }
 
  private:
+  static void printPotentials() {
+    std::cout << "\npotentials (values of pf's potential parameter)\n";
+    for (const auto& potential : planners::potentialEntries()) {
+      std::cout << "  " << potential.name << ": " << potential.description;
+      if (const auto origin = planners::potentialOrigin(potential.name);
+          origin.kind != planners::Origin::Kind::BuiltIn)
+        std::cout << "  (from " << origin.describe() << ")";
+      std::cout << "\n";
+    }
+  }
+
+  PluginOptions plugins_;
   bool namesOnly_ = false;
 };
 

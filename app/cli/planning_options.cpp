@@ -4,10 +4,23 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "cli/option_checks.h"
+#include "mamp/planners/plugin_loader.h"
 
 namespace mamp::cli {
 
+void PluginOptions::addTo(CLI::App& app) {
+  app.add_option("--plugin", paths,
+                 "Load a plugin's planners and potentials (a shared library, docs/plugins.md; "
+                 "repeatable). MAMP_PLUGIN_PATH folders are loaded too");
+}
+
+void PluginOptions::load() const {
+  planners::loadPluginsFromEnvironment();
+  for (const auto& path : paths) planners::loadPlugin(path, planners::SourceLocation("--plugin"));
+}
+
 void PlanningOptions::addTo(CLI::App& app) {
+  plugins.addTo(app);
   app.add_option("--config", configFile,
                  "Planner configuration file (YAML; overrides the scene's planning block)");
   app.add_option("--seed", seed, "Random seed for the sampling planners")
@@ -18,6 +31,7 @@ void PlanningOptions::addTo(CLI::App& app) {
 }
 
 sequencing::PipelineConfig PlanningOptions::load(const Scene& scene) const {
+  plugins.load();
   sequencing::PipelineConfig config;
   sequencing::readPipelineConfig(YamlReader(scene.planning.sourceFile), scene.planning.node,
                                  config);
