@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(mamp VERSION 0.1.0 LANGUAGES CXX)
+project(mamp VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -14,12 +14,16 @@ option(MAMP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 include(cmake/MampDependencies.cmake)
 include(cmake/MampWarnings.cmake)
+include(cmake/MampLibraries.cmake)
+include(cmake/MampPlugin.cmake)
 
 add_subdirectory(core)
 add_subdirectory(planners)
 add_subdirectory(sequencing)
 add_subdirectory(app)
 add_subdirectory(benchmarks)  # the suite runner always; the micro-benchmarks with MAMP_BUILD_BENCHMARKS
+
+include(cmake/MampInstall.cmake)
 
 if(MAMP_BUILD_TESTS)
   enable_testing()

@@ -14,15 +14,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # matching CPPHTTPLIB_* definitions.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-# Debian's OMPL config only sets variables; wrap them in a target. Never use `pkg-config ompl`:
-# it forces -std=c++14.
-find_package(ompl REQUIRED)
-if(NOT TARGET mamp::ompl)
-  add_library(mamp::ompl INTERFACE IMPORTED)
-  set_target_properties(mamp::ompl PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
-    INTERFACE_LINK_LIBRARIES "${OMPL_LIBRARIES};Boost::serialization;Boost::filesystem;Boost::system")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/MampOmplTarget.cmake)
 
 if(MAMP_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,6 +1,6 @@
 # mamp_core: geometry, the scene model and its loader, kinematics, collision, preliminary checks,
 # and the OMPL state spaces and validity checkers every planner shares.
-add_library(mamp_core
+add_library(mamp_core SHARED
   src/arm_kinematics.cpp
   src/arm_space.cpp
   src/collision.cpp
@@ -22,7 +22,7 @@ add_library(mamp_core
   src/swept_motion_validator.cpp
   src/yaml_reader.cpp
 )
-target_include_directories(mamp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mamp_shared_library(mamp_core core)
 target_link_libraries(mamp_core
   PUBLIC Eigen3::Eigen mamp::ompl yaml-cpp
   PRIVATE fcl ccd Boost::boost)

@@ -1,16 +1,21 @@
-# mamp_planners: the PotentialField planner, its potentials, the planner registry and configuration.
-add_library(mamp_planners
+# mamp_planners: the PotentialField planner, its potentials, the planner registry and configuration,
+# the plugin loader (mamp/plugin.h) and the check of every path a planner returns.
+add_library(mamp_planners SHARED
+  src/builtin_planners.cpp
   src/grid_nf1_potential.cpp
+  src/guarded_planner.cpp
   src/nf1.cpp
   src/param_value_check.cpp
+  src/path_check.cpp
   src/path_query.cpp
   src/planner_registry.cpp
   src/planner_spec.cpp
   src/planning_config.cpp
+  src/plugin_loader.cpp
   src/potential_field.cpp
   src/state_grid.cpp
   src/workspace_nf1_potential.cpp
 )
-target_include_directories(mamp_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mamp_planners PUBLIC mamp_core mamp::ompl)
+mamp_shared_library(mamp_planners planners)
+target_link_libraries(mamp_planners PUBLIC mamp_core mamp::ompl PRIVATE ${CMAKE_DL_LIBS})
 mamp_set_warnings(mamp_planners)

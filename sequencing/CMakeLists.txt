@@ -1,6 +1,6 @@
 # mamp_sequencing: manipulation sequencing, arm planning (transfers), schedules and the pipeline,
 # the plan model, its file format (mamp-plan/1) and the plan validator.
-add_library(mamp_sequencing
+add_library(mamp_sequencing SHARED
   src/manipulation_path.cpp
   src/manipulation_sequencer.cpp
   src/motion_parallelizer.cpp
@@ -12,7 +12,7 @@ add_library(mamp_sequencing
   src/schedule.cpp
   src/transfer_planner.cpp
 )
-target_include_directories(mamp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mamp_shared_library(mamp_sequencing sequencing)
 target_link_libraries(mamp_sequencing
   PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json)
 mamp_set_warnings(mamp_sequencing)
