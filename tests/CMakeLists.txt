@@ -1,5 +1,6 @@
 # One test executable per layer; each picks up every *_test.cpp in its folder.
 include(GoogleTest)
+add_subdirectory(plugins)
 
 function(mamp_add_test_suite name folder)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
@@ -11,9 +12,10 @@ function(mamp_add_test_suite name folder)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     MAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MAMP_EXECUTABLE="$<TARGET_FILE:mamp>")
+    MAMP_EXECUTABLE="$<TARGET_FILE:mamp>"
+    MAMP_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
   mamp_set_warnings(${name})
-  add_dependencies(${name} mamp)
+  add_dependencies(${name} mamp mamp_test_plugins)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -32,7 +34,18 @@ if(MAMP_CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/sequencing/*.h ${PROJECT_SOURCE_DIR}/sequencing/*.cpp
     ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/app/*.cpp
     ${PROJECT_SOURCE_DIR}/benchmarks/*.h ${PROJECT_SOURCE_DIR}/benchmarks/*.cpp
-    ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp)
+    ${PROJECT_SOURCE_DIR}/tests/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp
+    ${PROJECT_SOURCE_DIR}/examples/*.h ${PROJECT_SOURCE_DIR}/examples/*.cpp)
   add_test(NAME SourcesAreClangFormatted
            COMMAND ${MAMP_CLANG_FORMAT} --dry-run --Werror ${mamp_formatted_sources})
 endif()
+
+# The installed package as an outside project uses it (tests/install/check_installed_package.sh):
+# every installed header compiles alone; examples/astar_plugin and examples/embed build out of
+# tree against it, and the installed mamp runs the plugin.
+foreach(mode headers examples)
+  add_test(NAME InstalledPackage.${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_installed_package.sh ${mode}
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(InstalledPackage.${mode} PROPERTIES TIMEOUT 1200)
+endforeach()

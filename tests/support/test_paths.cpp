@@ -24,6 +24,10 @@ std::string sourcePath(const std::string& relative) {
   return std::string(MAMP_SOURCE_DIR) + "/" + relative;
 }
 
+std::string testPlugin(const std::string& name) {
+  return std::string(MAMP_TEST_PLUGIN_DIR) + "/lib" + name + ".so";
+}
+
 std::string temporaryDirectory() {
   std::string pattern = (std::filesystem::temp_directory_path() / "mamp-test-XXXXXX").string();
   if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");

@@ -8,6 +8,10 @@ namespace mamp::test {
 /// Absolute path of a file in the source tree, e.g. sourcePath("scenes/koga1992.yaml").
 std::string sourcePath(const std::string& relative);
 
+/// Path of a test plugin built in tests/plugins, e.g. testPlugin("mamp_astar") for
+/// .../libmamp_astar.so.
+std::string testPlugin(const std::string& name);
+
 /// A fresh temporary directory for the calling test.
 std::string temporaryDirectory();
 
