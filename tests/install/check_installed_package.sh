@@ -27,15 +27,16 @@ test -x "$mamp"
 test -f "$prefix/lib/cmake/mamp/mampConfig.cmake"
 test -f "$prefix/lib/cmake/mamp/mampConfigVersion.cmake"
 # The installed program runs the installed libraries (its run path), not the build tree's.
-ldd "$mamp" | grep -q "libmamp_planners.so.0.2 => $prefix/lib/" ||
-  { echo "the installed mamp does not load the installed libraries:" >&2; ldd "$mamp"; exit 1; }
+libraries=$(ldd "$mamp")
+grep -Eq "libmamp_planners.so.0.2 => $prefix/(bin/\.\./)?lib/" <<< "$libraries" ||
+  { echo "the installed mamp does not load the installed libraries:" >&2; echo "$libraries"; exit 1; }
 if find "$prefix/include" -name '*.h' | grep -E 'potential_field|nf1|timing|exact_geometry'; then
   echo "internal headers were installed" >&2
   exit 1
 fi
 
-configure() {  # configure SOURCE BINARY: an outside project against the prefix only
-  cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" > "$2.log" ||
+configure() {  # configure SOURCE BINARY [BUILD_TYPE]: an outside project against the prefix only
+  cmake -S "$1" -B "$2" -DCMAKE_BUILD_TYPE="${3-Release}" -DCMAKE_PREFIX_PATH="$prefix" > "$2.log" ||
     { cat "$2.log"; exit 1; }
 }
 build() {
@@ -44,7 +45,7 @@ build() {
 start=$(date +%s)
 if [ "$mode" = headers ]; then
   step "compile each installed header alone against the prefix"
-  configure "$source_dir/tests/install/headers" "$work/headers"
+  configure "$source_dir/tests/install/headers" "$work/headers" ""  # unoptimised: quicker
   grep -- '-- checking' "$work/headers.log"
   build "$work/headers"
   echo "compiled in $(seconds "$start")"
