@@ -14,7 +14,7 @@ build_dir=$3
 work=$(mktemp -d "${TMPDIR:-/tmp}/mamp-install-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
-jobs=${MAMP_INSTALL_TEST_JOBS:-2}
+jobs=${MAMP_INSTALL_TEST_JOBS:-1}  # ctest runs other tests beside this one
 step() { echo "== $*"; }
 seconds() { echo "$(( $(date +%s) - $1 )) s"; }
 
