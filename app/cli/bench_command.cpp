@@ -16,6 +16,7 @@
 #include "cli/exit_codes.h"
 #include "cli/omplapp_bench.h"
 #include "cli/option_checks.h"
+#include "cli/planning_options.h"
 #include "import/omplapp_import.h"
 #include "mamp/bench/report.h"
 #include "mamp/bench/suite_runner.h"
@@ -69,10 +70,12 @@ class BenchCommand : public Command {
                  "Only merge the shards' results already in the output folder into one report");
     app.add_flag("--no-plots", noPlots_, "Do not draw PNG plots");
     app.add_flag("-q,--quiet", quiet_, "No progress bar");
+    plugins_.addTo(app);
   }
 
   int run() override {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    plugins_.load();  // before the suite, whose planners may be theirs
     std::optional<CfgBenchmark> cfg;
     if (fs::path(suitePath_).extension() == ".cfg") {
       if (!omplapp_.empty())
@@ -217,6 +220,7 @@ class BenchCommand : public Command {
     return std::string(MAMP_SOURCE_DIR) + "/benchmarks/plot_results.py";
   }
 
+  PluginOptions plugins_;
   std::string suitePath_;
   std::string output_;
   std::string omplapp_;
