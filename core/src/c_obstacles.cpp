@@ -27,8 +27,6 @@ CObstacleSlicer::CObstacleSlicer(std::vector<Polygon> bodyPieces,
       box_(centeredBox(halfX, halfY)) {
   // Turning by at most halfTurn moves a point of a piece at most its radius * halfTurn.
   for (const Polygon& piece : body_) turnShift_.push_back(radiusAboutOrigin(piece) * halfTurn_);
-  for (const Polygon& obstacle : obstacles_)
-    obstacleBoxCores_.push_back(erodedConvex(obstacle, 0.0, halfX_, halfY_));
   for (double shift : turnShift_) {
     obstacleCores_.emplace_back();
     for (const Polygon& obstacle : obstacles_)
@@ -47,7 +45,6 @@ CObstacleSlicer::TurnedPiece CObstacleSlicer::turnedPiece(std::size_t i, double 
   Polygon middlePiece;
   for (const Vec2& v : piece.vertices) middlePiece.vertices.push_back(rotate(v, middle));
   turned.coreAll = negated(erodedConvex(middlePiece, turnShift_[i], halfX_, halfY_));
-  turned.coreTurn = negated(erodedConvex(middlePiece, turnShift_[i]));
   turned.back = negated(middlePiece);
   return turned;
 }
@@ -57,8 +54,6 @@ void CObstacleSlicer::addPair(const TurnedPiece& turned, std::size_t i, std::siz
   addRegion(out.mayHit, minkowskiSum(obstacles_[j], turned.sweptBack));
   if (turned.coreAll.size() >= 3)
     addRegion(out.surelyHit, minkowskiSum(obstacles_[j], turned.coreAll));
-  if (turned.coreTurn.size() >= 3 && obstacleBoxCores_[j].size() >= 3)
-    addRegion(out.surelyHit, minkowskiSum(obstacleBoxCores_[j], turned.coreTurn));
   if (obstacleCores_[i][j].size() >= 3)
     addRegion(out.surelyHit, minkowskiSum(obstacleCores_[i][j], turned.back));
 }

@@ -30,12 +30,14 @@ int wrappedStep(std::uint32_t from, std::uint32_t to, std::uint32_t cells) {
 
 CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSpace& space,
                                  const RigidBodyWorkspaceProvider& body,
-                                 const GridPotential& potential, unsigned maxLevel)
+                                 const GridPotential& potential, unsigned maxLevel,
+                                 std::uint64_t proofAfter)
     : si_(si),
       space_(space),
       body_(body),
       potential_(potential),
       maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
+      proofAfter_(proofAfter),
       constrained_(body.rigidBodyWorkspace().hasConstraints),
       tree_(space.grid()),
       levelZeroFlags_(space.grid().levelZeroCount()),
@@ -302,7 +304,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       const bool eager = provedOnce_ && !refused_.empty() &&
                          refused_.front().potential < open_.front().potential &&
                          8 * (counts_.splits + 1) <= counts_.expanded;
-      if (!provedOnce_ && counts_.expanded >= kProofAfterExpansions) {
+      if (!provedOnce_ && counts_.expanded >= proofAfter_) {
         if (const auto answer = tryProof(ptc)) return *answer;
       }
       if (eager && refineFrontier(ptc, open_.front().potential)) {

@@ -42,7 +42,7 @@ class CertifiedSearch {
  public:
   CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
                   const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
-                  unsigned maxLevel);
+                  unsigned maxLevel, std::uint64_t proofAfter);
   ~CertifiedSearch();
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
@@ -70,8 +70,6 @@ class CertifiedSearch {
     kRejected = 16,  // refused at least once and not entered
   };
   static constexpr std::uint8_t kNoParent = 0, kRootParent = 0xff, kFarParent = 0xfe;
-  /// A search this large without a path asks for a proof before going on.
-  static constexpr std::uint64_t kProofAfterExpansions = 256;
   struct LeafState {
     std::uint8_t flags = 0;
     CellKey parent;
@@ -113,6 +111,7 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
+  std::uint64_t proofAfter_;  // a search this large without a path first asks for a proof
   bool constrained_;
   CellTree tree_;
   ZeroedBytes levelZeroFlags_;

@@ -54,6 +54,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                      &PotentialField::getCertified, "0,1");
   declareParam<unsigned>("max_refinement", this, &PotentialField::setMaxRefinement,
                          &PotentialField::getMaxRefinement, "0:1:8");
+  declareParam<unsigned>("proof_after", this, &PotentialField::setProofAfter,
+                         &PotentialField::getProofAfter, "0:1:1000000000");
 
   addPlannerProgressProperty("expanded cells INTEGER",
                              [this] { return std::to_string(counts_.expanded); });
@@ -215,8 +217,8 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
       se2CellGrid(workspace.workspace, resolution_.positionCells, resolution_.thetaCells), cache_);
   counts_.certified = true;
 
-  certifiedSearch_ =
-      std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_, maxRefinement_);
+  certifiedSearch_ = std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_,
+                                                       maxRefinement_, proofAfter_);
   // Start and goal placed; then the potential, then the search.
   std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
   if (!found) {

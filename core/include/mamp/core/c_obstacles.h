@@ -46,7 +46,6 @@ class CObstacleSlicer {
   struct TurnedPiece {
     Polygon sweptBack;  // -(hull swept over the orientations, grown by the box)
     Polygon coreAll;    // -(points inside for every configuration of the cell)
-    Polygon coreTurn;   // -(points inside for every orientation)
     Polygon back;       // -(the piece at the middle orientation)
   };
   TurnedPiece turnedPiece(std::size_t piece, double middle) const;
@@ -64,7 +63,6 @@ class CObstacleSlicer {
   double halfX_, halfY_, halfTurn_;
   Polygon box_;
   std::vector<double> turnShift_;                    // per body piece: radius * halfTurn
-  std::vector<Polygon> obstacleBoxCores_;            // per obstacle: eroded by the box
   std::vector<std::vector<Polygon>> obstacleCores_;  // [piece][obstacle]: by box and turn
 };
 

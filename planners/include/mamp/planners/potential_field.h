@@ -95,6 +95,10 @@ class PotentialField : public ompl::base::Planner {
   /// How many times a cell may be split in two along each axis (0 to 8).
   void setMaxRefinement(unsigned levels);
   unsigned getMaxRefinement() const { return maxRefinement_; }
+  /// Cells the certified search expands before it first asks whether a path can exist at all
+  /// (rasterising every cell for the proof); the proof also runs whenever the search runs dry.
+  void setProofAfter(unsigned expansions) { proofAfter_ = expansions; }
+  unsigned getProofAfter() const { return proofAfter_; }
 
   /// Overrides the potential `setup` would choose; it is kept across clear().
   void setPotential(GridPotentialPtr potential) { customPotential_ = std::move(potential); }
@@ -148,10 +152,11 @@ class PotentialField : public ompl::base::Planner {
   std::string potentialName_{"auto"};
   std::string arbitration_{"sum"};
   double epsilon_{0.1};
-  unsigned bitmapCells_{256};
+  unsigned bitmapCells_{128};
   bool directConnection_{true};
   bool certified_{true};
   unsigned maxRefinement_{5};
+  unsigned proofAfter_{128};
 
   GridPotentialPtr customPotential_;
   GridPotentialPtr potential_;
