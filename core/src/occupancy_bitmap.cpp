@@ -78,4 +78,35 @@ void OccupancyBitmap::rasterizeConvex(const Polygon& convex) {
   }
 }
 
+void OccupancyBitmap::blockNear(const Polygon& polygon, double radius) {
+  const Aabb2 box = boundingBox(polygon);
+  const auto column = [&](double x) {
+    return static_cast<int>(std::floor((x - area_.min.x()) / cellWidth_));
+  };
+  const auto row = [&](double y) {
+    return static_cast<int>(std::floor((y - area_.min.y()) / cellHeight_));
+  };
+  const int i0 = std::max(0, column(box.min.x() - radius));
+  const int i1 = std::min(width_ - 1, column(box.max.x() + radius));
+  const int j0 = std::max(0, row(box.min.y() - radius));
+  const int j1 = std::min(height_ - 1, row(box.max.y() + radius));
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i) {
+      if (blocked(i, j)) continue;
+      const Vec2 centre = cellCenter(i, j);
+      if (containsPoint(polygon, centre) || boundaryDistance(polygon, centre) <= radius)
+        block(i, j);
+    }
+}
+
+void OccupancyBitmap::blockNearBorder(double radius) {
+  for (int j = 0; j < height_; ++j)
+    for (int i = 0; i < width_; ++i) {
+      const Vec2 c = cellCenter(i, j);
+      const double inside = std::min({c.x() - area_.min.x(), area_.max.x() - c.x(),
+                                      c.y() - area_.min.y(), area_.max.y() - c.y()});
+      if (inside <= radius) block(i, j);
+    }
+}
+
 }  // namespace mamp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mamp {
 
@@ -52,6 +53,20 @@ double boundingRadius(const Polygon& polygon, const Vec2& center) {
   double radius = 0.0;
   for (const auto& p : polygon.vertices) radius = std::max(radius, (p - center).norm());
   return radius;
+}
+
+double boundaryDistance(const Polygon& polygon, const Vec2& point) {
+  const auto& v = polygon.vertices;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Vec2& a = v[i];
+    const Vec2 edge = v[(i + 1) % v.size()] - a;
+    const double length2 = edge.squaredNorm();
+    const double along =
+        length2 > 0.0 ? std::clamp((point - a).dot(edge) / length2, 0.0, 1.0) : 0.0;
+    best = std::min(best, (point - (a + along * edge)).norm());
+  }
+  return best;
 }
 
 bool isConvex(const Polygon& polygon, double tolerance) {

@@ -285,6 +285,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
   setParent(startLeaf_, startLeaf_, true);
   counts_.reached = 1;
   ++counts_.expanded;
+  ++coarseExpanded_;
   if (tryGoal(startLeaf_, true)) {
     tracePath(startLeaf_, true);
     return SearchAnswer::Solved;
@@ -298,12 +299,14 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       if ((++pops & 63u) == 0 && ptc) return SearchAnswer::TimeLimit;
       // A refused leaf closer to the goal than anything open: the search is about to climb out
       // of a well of the potential, so look finer where it was refused, as long as splitting
-      // (eight classifications a split) has cost no more than expanding. Once the search has
-      // grown large, ask whether a path can exist at all.
+      // (eight classifications a split) has cost no more than expanding cells of the coarse
+      // grid. Counting the coarse cells only keeps a well's walls, which are refused again at
+      // every level, from paying for their own refinement. Once the search has grown large,
+      // ask whether a path can exist at all.
       // Refining is for when a path may exist: only after the first connectivity test.
       const bool eager = provedOnce_ && !refused_.empty() &&
                          refused_.front().potential < open_.front().potential &&
-                         8 * (counts_.splits + 1) <= counts_.expanded;
+                         8 * (counts_.splits + 1) <= coarseExpanded_;
       if (!provedOnce_ && counts_.expanded >= proofAfter_) {
         if (const auto answer = tryProof(ptc)) return *answer;
       }
@@ -328,6 +331,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       setParent(entry.cell, entry.parent, entry.fromRoot);
       ++counts_.reached;
       ++counts_.expanded;
+      if (entry.cell.level() == 0) ++coarseExpanded_;
       if (tryGoal(entry.cell, false)) {
         tracePath(entry.cell, false);
         return SearchAnswer::Solved;

@@ -111,7 +111,8 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
-  std::uint64_t proofAfter_;  // a search this large without a path first asks for a proof
+  std::uint64_t proofAfter_;          // a search this large without a path first asks for a proof
+  std::uint64_t coarseExpanded_ = 0;  // level-0 leaves entered: the budget for eager splits
   bool constrained_;
   CellTree tree_;
   ZeroedBytes levelZeroFlags_;
@@ -124,10 +125,15 @@ class CertifiedSearch {
     std::uint64_t order;
     CellKey cell;
     bool operator>(const Refused& o) const {
+      if (cell.level() != o.cell.level()) return cell.level() > o.cell.level();
       return potential != o.potential ? potential > o.potential : order > o.order;
     }
   };
-  std::vector<Refused> refused_;  // a heap of MIXED leaves refused, lowest potential on top
+  // A heap of MIXED leaves refused: the coarsest on top, then the lowest potential. Coarse
+  // first, because a well's walls are refused again at every level: refining them deeper
+  // before every coarse leaf has had its turn crawls down the walls instead of finding the
+  // passage out.
+  std::vector<Refused> refused_;
   std::uint64_t order_ = 0;
   Pose2 startPose_, goalPose_;
   CellKey startLeaf_, goalLeaf_;

@@ -54,6 +54,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                      &PotentialField::getCertified, "0,1");
   declareParam<unsigned>("max_refinement", this, &PotentialField::setMaxRefinement,
                          &PotentialField::getMaxRefinement, "0:1:8");
+  declareParam<bool>("centre_field", this, &PotentialField::setCentreField,
+                     &PotentialField::getCentreField, "0,1");
   declareParam<unsigned>("proof_after", this, &PotentialField::setProofAfter,
                          &PotentialField::getProofAfter, "0:1:1000000000");
 
@@ -158,7 +160,8 @@ GridPotentialPtr PotentialField::choosePotential() const {
         dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
     return std::make_shared<WorkspaceNf1Potential>(
         rigid->rigidBodyWorkspace(), bitmapCells_,
-        arbitration_ == "sum" ? Arbitration::Sum : Arbitration::MinPlusEpsilonMax, epsilon_);
+        arbitration_ == "sum" ? Arbitration::Sum : Arbitration::MinPlusEpsilonMax, epsilon_,
+        centreField_);
   }
   if (name == "grid_nf1") return std::make_shared<GridNf1Potential>();
   return std::make_shared<DistancePotential>();

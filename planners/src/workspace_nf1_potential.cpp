@@ -50,17 +50,31 @@ OccupancyBitmap workspaceBitmap(const RigidBodyWorkspace& workspace, unsigned bi
   return bitmap;
 }
 
+/// The bitmap of `workspace` with every obstacle and the border grown by `radius` (cells by
+/// their centres), on top of the cells the obstacles touch.
+OccupancyBitmap grownBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells,
+                            double radius) {
+  OccupancyBitmap bitmap = workspaceBitmap(workspace, bitmapCells);
+  if (radius <= 0.0) return bitmap;
+  for (const auto& obstacle : workspace.staticObstacles) bitmap.blockNear(obstacle, radius);
+  bitmap.blockNearBorder(radius);
+  return bitmap;
+}
+
+Vec2 WorkspaceNf1Potential::bodyCentre(const Polygon& body) {
+  const Vec2 center = centroid(body);
+  if (containsPoint(body, center)) return center;
+  // Non-convex body with its centroid outside: use the largest convex piece's centroid.
+  const auto pieces = convexDecomposition(body);
+  const auto largest =
+      std::max_element(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) {
+        return std::abs(signedArea(a)) < std::abs(signedArea(b));
+      });
+  return centroid(*largest);
+}
+
 std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body) {
-  Vec2 center = centroid(body);
-  if (!containsPoint(body, center)) {
-    // Non-convex body with its centroid outside: use the largest convex piece's centroid.
-    const auto pieces = convexDecomposition(body);
-    const auto largest =
-        std::max_element(pieces.begin(), pieces.end(), [](const Polygon& a, const Polygon& b) {
-          return std::abs(signedArea(a)) < std::abs(signedArea(b));
-        });
-    center = centroid(*largest);
-  }
+  const Vec2 center = bodyCentre(body);
   const Vec2 axis = principalAxis(body, center);
   double low = 0.0, high = 0.0;
   for (const auto& p : body.vertices) {
@@ -79,20 +93,32 @@ std::vector<Vec2> WorkspaceNf1Potential::chooseControlPoints(const Polygon& body
 }
 
 WorkspaceNf1Potential::WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsigned bitmapCells,
-                                             Arbitration arbitration, double epsilon)
+                                             Arbitration arbitration, double epsilon,
+                                             bool centreField)
     : workspace_(std::move(workspace)),
       bitmap_(workspaceBitmap(workspace_, bitmapCells)),
       arbitration_(arbitration),
       epsilon_(epsilon),
-      controlPoints_(chooseControlPoints(workspace_.body)) {}
+      controlPoints_(chooseControlPoints(workspace_.body)) {
+  if (!centreField) return;
+  const Vec2 centre = bodyCentre(workspace_.body);
+  const double halfDiagonal = 0.5 * std::hypot(bitmap_.cellWidth(), bitmap_.cellHeight());
+  // The checker tests the body grown by the clearance: its disk about the centre is larger.
+  const Polygon& checked =
+      workspace_.checkedBody.size() >= 3 ? workspace_.checkedBody : workspace_.body;
+  const double inner = containsPoint(checked, centre) ? boundaryDistance(checked, centre) : 0.0;
+  controlPoints_.push_back(centre);
+  grownBitmap_ = grownBitmap(workspace_, bitmapCells, inner - halfDiagonal);
+}
 
 bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformationPtr&, CellValidity&,
                                     const ob::State* goal, const ob::PlannerTerminationCondition&) {
   const Pose2 goalPose = poseOf(goal);
   fields_.clear();
   unreachedPenalty_.clear();
-  for (const auto& point : controlPoints_) {
-    fields_.emplace_back(bitmap_, transformPoint(goalPose, point));
+  for (std::size_t i = 0; i < controlPoints_.size(); ++i) {
+    const OccupancyBitmap& bitmap = i == 2 ? *grownBitmap_ : bitmap_;
+    fields_.emplace_back(bitmap, transformPoint(goalPose, controlPoints_[i]));
     // A control point in a blocked or cut-off bitmap cell ranks below every fully reached pose.
     unreachedPenalty_.push_back(2.0 * fields_.back().maxReached() + 2.0);
   }

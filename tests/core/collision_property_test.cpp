@@ -377,15 +377,6 @@ TEST(CollisionPropertyTest, CapsulePairsAgreeWithExactGeometryOutsideTheBand) {
   EXPECT_LE(tally.nearContact, kSamples / 6);
 }
 
-// The distance from `p` to the polygon's boundary.
-double boundaryDistance(const Polygon& polygon, const Vec2& p) {
-  double d = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < polygon.size(); ++i)
-    d = std::min(d, exact::segmentDistance(p, p, polygon.vertices[i],
-                                           polygon.vertices[(i + 1) % polygon.size()]));
-  return d;
-}
-
 TEST(CollisionPropertyTest, PolygonFullyInsideAnotherCollides) {
   std::mt19937 rng(5150);
   int contained = 0;

@@ -33,6 +33,10 @@ class OccupancyBitmap {
   void rasterize(const Polygon& polygon);
   /// Same, for a polygon already known to be convex.
   void rasterizeConvex(const Polygon& convex);
+  /// Blocks every cell whose centre lies in the polygon or within `radius` of it.
+  void blockNear(const Polygon& polygon, double radius);
+  /// Blocks every cell whose centre lies within `radius` of the area's border.
+  void blockNearBorder(double radius);
 
  private:
   Aabb2 area_;

@@ -33,6 +33,10 @@ Polygon transformed(const Polygon& polygon, const Pose2& pose);
 /// Largest distance from `center` to a vertex: the radius of a bounding disk around `center`.
 double boundingRadius(const Polygon& polygon, const Vec2& center);
 
+/// Distance from `point` to the polygon's boundary (its nearest edge). For a point inside, the
+/// disk of that radius about it lies inside the polygon.
+double boundaryDistance(const Polygon& polygon, const Vec2& point);
+
 /// True when every interior angle is at most 180 degrees (within `tolerance` on the cross product).
 bool isConvex(const Polygon& polygon, double tolerance = 1e-12);
 

@@ -86,6 +86,10 @@ class PotentialField : public ompl::base::Planner {
   /// Cells along the workspace's longer side of the workspace potential's bitmap.
   void setBitmapCells(unsigned cells);
   unsigned getBitmapCells() const { return bitmapCells_; }
+  /// `workspace_nf1` only: add the body centre's field on the workspace grown by the body's inner
+  /// radius (off: the paper's two control points alone).
+  void setCentreField(bool on) { centreField_ = on; }
+  bool getCentreField() const { return centreField_; }
   /// Try the straight motion from start to goal before building any potential.
   void setDirectConnection(bool tryIt) { directConnection_ = tryIt; }
   bool getDirectConnection() const { return directConnection_; }
@@ -153,6 +157,7 @@ class PotentialField : public ompl::base::Planner {
   std::string arbitration_{"sum"};
   double epsilon_{0.1};
   unsigned bitmapCells_{128};
+  bool centreField_{true};
   bool directConnection_{true};
   bool certified_{true};
   unsigned maxRefinement_{5};

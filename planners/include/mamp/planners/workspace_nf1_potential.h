@@ -7,9 +7,15 @@
 // (and further if needed) so that they lie inside the body. Far-apart points pin the orientation
 // down best, and inside points are free whenever the body is, so their NF1 values exist along
 // any valid path.
+// With `centreField`, a third field knows the body's size: the body's centre on a bitmap whose
+// obstacles (and border) are grown by the radius of the largest disk about the centre inside the
+// body, less half a bitmap cell's diagonal. The centre of a valid body lies that far from every
+// obstacle, so the field stays a relaxation, but gaps too narrow for the body no longer look
+// open as they do to a point, and the search is not drawn into them.
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "mamp/core/occupancy_bitmap.h"
@@ -29,7 +35,7 @@ class WorkspaceNf1Potential : public GridPotential {
  public:
   /// `bitmapCells`: cells along the workspace's longer side (square cells).
   WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsigned bitmapCells, Arbitration arbitration,
-                        double epsilon);
+                        double epsilon, bool centreField = true);
 
   std::string name() const override { return "workspace_nf1"; }
   bool prepare(const StateGrid& grid, const ompl::base::SpaceInformationPtr& si,
@@ -37,15 +43,20 @@ class WorkspaceNf1Potential : public GridPotential {
                const ompl::base::PlannerTerminationCondition& ptc) override;
   double value(std::size_t cell, const ompl::base::State* state) const override;
 
+  /// The points whose fields make the potential: the two control points, then the centre when
+  /// the centre field is on.
   const std::vector<Vec2>& controlPoints() const { return controlPoints_; }
   const OccupancyBitmap& bitmap() const { return bitmap_; }
   const std::vector<Nf1Field>& fields() const { return fields_; }
 
   static std::vector<Vec2> chooseControlPoints(const Polygon& body);
+  /// The centroid, or the largest convex piece's when the centroid lies outside the body.
+  static Vec2 bodyCentre(const Polygon& body);
 
  private:
   RigidBodyWorkspace workspace_;
   OccupancyBitmap bitmap_;
+  std::optional<OccupancyBitmap> grownBitmap_;  // the centre field's, when on
   Arbitration arbitration_;
   double epsilon_;
   std::vector<Vec2> controlPoints_;
