@@ -3,6 +3,7 @@
 
 #include "mamp/bench/suite_runner.h"
 #include "mamp/core/scene_loader.h"
+#include "mamp/planners/cspace/cspace_cache.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/sequencing/pipeline.h"
 #include "mamp/sequencing/plan_validator.h"
@@ -68,7 +69,12 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
 
     auto geometry = std::make_shared<const SceneGeometry>(
         scene, planners::resolvedClearance(config.planning, scene.workspace));
+    // Every run starts cold; within it, pf's queries share C-space layers (docs/benchmarks.md).
+    const auto& cache = planners::CSpaceCache::shared();
+    cache->clear();
+    const planners::CSpaceCache::Stats before = cache->stats();
     const PipelineResult result = ManipulationPipeline(geometry, config).run();
+    const planners::CSpaceCache::Stats after = cache->stats();
     nlohmann::json record = {{"scene", scene.name},
                              {"config", setup.label},
                              {"run", item.run},
@@ -83,7 +89,9 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
                              {"sequences_considered", result.sequencing.sequencesConsidered},
                              {"object_queries", result.sequencing.objectQueries},
                              {"memo_hits", result.sequencing.memoHits},
-                             {"arm_stage_attempts", result.sequencing.armStageAttempts}};
+                             {"arm_stage_attempts", result.sequencing.armStageAttempts},
+                             {"cspace_layers_built", after.misses - before.misses},
+                             {"cspace_layers_reused", after.hits - before.hits}};
     bool valid = false;
     if (result.plan) {
       valid = validatePlan(scene, *result.plan).valid();

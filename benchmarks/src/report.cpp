@@ -197,6 +197,8 @@ std::string writePipelineReport(const std::string& suite, const nlohmann::json& 
                                             "object_queries",
                                             "memo_hits",
                                             "arm_stage_attempts",
+                                            "cspace_layers_built",
+                                            "cspace_layers_reused",
                                             "makespan",
                                             "sequential_makespan"};
   for (std::size_t i = 0; i < columns.size(); ++i) csv << (i ? "," : "") << columns[i];
@@ -253,6 +255,16 @@ std::string writePipelineReport(const std::string& suite, const nlohmann::json& 
        << fixed(m / s, 3) << " | " << fixed(median(handoffs), 0) << " | " << fixed(median(swaps), 0)
        << " |\n";
   }
+  std::uint64_t built = 0, reused = 0;
+  for (const auto& r : records) {
+    built += r.value("cspace_layers_built", std::uint64_t{0});
+    reused += r.value("cspace_layers_reused", std::uint64_t{0});
+  }
+  md << "\nC-space reuse across queries (pf's certified configuration space; each run starts with "
+        "an empty cache, and within a run the sequencer's queries share layers: the fixed "
+        "obstacles per body, and each object held still at one pose): "
+     << built << " layers built, " << reused << " found again, over " << records.size()
+     << " runs.\n";
   const std::string text = md.str();
   writeFile(fs::path(dir) / "report.md", text);
   writeFile(fs::path(dir) / "pipeline.json", records.dump(1));
