@@ -13,7 +13,8 @@ GridSearch::GridSearch(const ob::SpaceInformationPtr& si, const StateGrid& grid,
     : si_(si), grid_(grid), potential_(potential), validity_(validity) {}
 
 GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal,
-                                   const ob::PlannerTerminationCondition& ptc) {
+                                   const ob::PlannerTerminationCondition& ptc,
+                                   std::uint64_t maxExpansions) {
   // Scratch states start as copies of the start: values the grid leaves out keep its values.
   struct Scratch {
     const ob::SpaceInformationPtr& si;
@@ -37,12 +38,33 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
   std::priority_queue<OpenCell, std::vector<OpenCell>, std::greater<OpenCell>> open(
       std::greater<OpenCell>(), std::move(storage));
   std::uint64_t order = 0;
-  open.push({potential_.value(startCell_, start), order++, startCell_});
+  open.push({potential_.value(startCell_, start), order++, startCell_, 0});
 
+  // The motion into a cell is checked when the cell comes off the open list, not when it is
+  // queued: most queued cells are never expanded, and a check costs a dense sweep of the motion.
+  // The order of expansions is the same as checking on queueing (an entry that fails was never
+  // expanded), so are the paths; a cell refused from one parent stays open to the next.
   while (!open.empty()) {
-    if ((expanded_ & 63u) == 0 && ptc) return Answer::TimeLimit;
-    const std::size_t cell = open.top().cell;
+    if ((++pops_ & 63u) == 0 && ptc) return Answer::TimeLimit;
+    const OpenCell entry = open.top();
     open.pop();
+    const std::size_t cell = entry.cell;
+    if (entry.direction != 0) {
+      if (parentDirection_[cell] != 0) continue;  // reached from an earlier parent
+      const std::size_t parent =
+          grid_.neighbour(cell, StateGrid::opposite(static_cast<unsigned>(entry.direction - 1u)));
+      const ob::State* from = start;
+      if (parent != startCell_) {
+        grid_.cellCenter(parent, scratch.current);
+        from = scratch.current;
+      }
+      grid_.cellCenter(cell, scratch.next);
+      ++motionChecks_;
+      if (!si_->checkMotion(from, scratch.next)) continue;
+      parentDirection_[cell] = entry.direction;
+      ++reached_;
+    }
+    if (expanded_ == maxExpansions) return Answer::ExpansionLimit;
     ++expanded_;
     const ob::State* current = start;
     if (cell != startCell_) {
@@ -64,15 +86,11 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
       const std::size_t n = grid_.neighbour(cell, d);
       if (n == StateGrid::kNoCell || parentDirection_[n] != 0 || !validity_.valid(n)) continue;
       grid_.cellCenter(n, scratch.next);
-      ++motionChecks_;
-      if (!si_->checkMotion(current, scratch.next)) continue;  // another parent may still reach n
-      parentDirection_[n] = static_cast<std::uint8_t>(d + 1);
-      ++reached_;
       double u = potential_.value(n, scratch.next);
       // A potential may rule out a cell next to the goal cell (a wavefront only steps along one
       // axis), yet the straight connection to the goal from it may be free: keep such cells.
       if (!std::isfinite(u) && grid_.adjacentOrSame(n, goalCell)) u = 0.0;
-      if (std::isfinite(u)) open.push({u, order++, n});
+      if (std::isfinite(u)) open.push({u, order++, n, static_cast<std::uint8_t>(d + 1)});
     }
   }
   return Answer::Exhausted;

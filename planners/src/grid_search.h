@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -19,13 +20,15 @@ namespace mamp::planners {
 
 class GridSearch {
  public:
-  enum class Answer { Solved, Exhausted, TimeLimit };
+  enum class Answer { Solved, Exhausted, TimeLimit, ExpansionLimit };
 
   GridSearch(const ompl::base::SpaceInformationPtr& si, const StateGrid& grid,
              const GridPotential& potential, CellValidity& validity);
 
+  /// Gives up with ExpansionLimit after `maxExpansions` cells.
   Answer run(const ompl::base::State* start, const ompl::base::State* goal,
-             const ompl::base::PlannerTerminationCondition& ptc);
+             const ompl::base::PlannerTerminationCondition& ptc,
+             std::uint64_t maxExpansions = std::numeric_limits<std::uint64_t>::max());
 
   /// Cells of the path found, start cell first (the path is start, their centres, goal).
   const std::vector<std::size_t>& pathCells() const { return pathCells_; }
@@ -43,6 +46,7 @@ class GridSearch {
     double potential;
     std::uint64_t order;
     std::size_t cell;
+    std::uint8_t direction;  // 1 + the step from the parent that queued it (0: the start)
     bool operator>(const OpenCell& other) const {
       return potential != other.potential ? potential > other.potential : order > other.order;
     }
@@ -55,7 +59,7 @@ class GridSearch {
   std::vector<std::uint8_t> parentDirection_;
   std::vector<std::size_t> pathCells_;
   std::size_t startCell_ = StateGrid::kNoCell;
-  std::uint64_t expanded_ = 0, reached_ = 0, motionChecks_ = 0;
+  std::uint64_t expanded_ = 0, reached_ = 0, motionChecks_ = 0, pops_ = 0;
 };
 
 }  // namespace mamp::planners

@@ -56,6 +56,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                          &PotentialField::getMaxRefinement, "0:1:8");
   declareParam<bool>("centre_field", this, &PotentialField::setCentreField,
                      &PotentialField::getCentreField, "0,1");
+  declareParam<unsigned>("distance_first", this, &PotentialField::setDistanceFirst,
+                         &PotentialField::getDistanceFirst, "0:1:1000000");
   declareParam<unsigned>("proof_after", this, &PotentialField::setProofAfter,
                          &PotentialField::getProofAfter, "0:1:1000000000");
 
@@ -277,25 +279,47 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
 ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::State* goal,
                                               const ob::PlannerTerminationCondition& ptc) {
   validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
-  const auto prepareStart = Clock::now();
-  const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
-  counts_.potentialSeconds += secondsSince(prepareStart);
-  if (!prepared) {
+  auto tally = [this] {
+    counts_.expanded += gridSearch_->expanded();
+    counts_.reached += gridSearch_->reached();
     counts_.validityChecks = validity_->checks();
-    counts_.timeLimit = true;
-    answer_ = PotentialFieldAnswer::NotFoundAtResolution;
-    return ob::PlannerStatus::TIMEOUT;
+    counts_.motionChecks += gridSearch_->motionChecks();
+  };
+  // A grid NF1 checks every reachable cell before the search starts. Most transits need a few
+  // dozen cells, so the state-space distance goes first, and the NF1 is only built when that
+  // search has expanded distance_first cells without reaching the goal.
+  bool solved = false;
+  if (distanceFirst_ > 0 && !customPotential_ && potentialKind() == "grid_nf1") {
+    distanceFirstPotential_ = std::make_shared<DistancePotential>();
+    distanceFirstPotential_->prepare(*grid_, si_, *validity_, goal, ptc);
+    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *distanceFirstPotential_, *validity_);
+    const GridSearch::Answer quick = gridSearch_->run(start, goal, ptc, distanceFirst_);
+    tally();
+    if (quick == GridSearch::Answer::TimeLimit) {
+      counts_.timeLimit = true;
+      answer_ = PotentialFieldAnswer::NotFoundAtResolution;
+      return ob::PlannerStatus::TIMEOUT;
+    }
+    solved = quick == GridSearch::Answer::Solved;
   }
-  gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_);
-  const GridSearch::Answer found = gridSearch_->run(start, goal, ptc);
-  counts_.expanded = gridSearch_->expanded();
-  counts_.reached = gridSearch_->reached();
-  counts_.validityChecks = validity_->checks();
-  counts_.motionChecks += gridSearch_->motionChecks();
-  if (found != GridSearch::Answer::Solved) {
-    counts_.timeLimit = found == GridSearch::Answer::TimeLimit;
-    answer_ = PotentialFieldAnswer::NotFoundAtResolution;
-    return ob::PlannerStatus::TIMEOUT;
+  if (!solved) {
+    const auto prepareStart = Clock::now();
+    const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
+    counts_.potentialSeconds += secondsSince(prepareStart);
+    if (!prepared) {
+      counts_.validityChecks = validity_->checks();
+      counts_.timeLimit = true;
+      answer_ = PotentialFieldAnswer::NotFoundAtResolution;
+      return ob::PlannerStatus::TIMEOUT;
+    }
+    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_);
+    const GridSearch::Answer found = gridSearch_->run(start, goal, ptc);
+    tally();
+    if (found != GridSearch::Answer::Solved) {
+      counts_.timeLimit = found == GridSearch::Answer::TimeLimit;
+      answer_ = PotentialFieldAnswer::NotFoundAtResolution;
+      return ob::PlannerStatus::TIMEOUT;
+    }
   }
   // Start, the cells' centres, goal; values the grid leaves out go from the start's to the
   // goal's along the path (no check depends on them).

@@ -102,6 +102,10 @@ class PotentialField : public ompl::base::Planner {
   /// Cells the certified search expands before it first asks whether a path can exist at all
   /// (rasterising every cell for the proof); the proof also runs whenever the search runs dry.
   void setProofAfter(unsigned expansions) { proofAfter_ = expansions; }
+  /// `grid_nf1` only: expand this many cells on the state-space distance before building the NF1
+  /// (which checks every reachable cell first); 0 builds it at once.
+  void setDistanceFirst(unsigned expansions) { distanceFirst_ = expansions; }
+  unsigned getDistanceFirst() const { return distanceFirst_; }
   unsigned getProofAfter() const { return proofAfter_; }
 
   /// Overrides the potential `setup` would choose; it is kept across clear().
@@ -162,6 +166,7 @@ class PotentialField : public ompl::base::Planner {
   bool certified_{true};
   unsigned maxRefinement_{5};
   unsigned proofAfter_{128};
+  unsigned distanceFirst_{64};
 
   GridPotentialPtr customPotential_;
   GridPotentialPtr potential_;
@@ -172,6 +177,7 @@ class PotentialField : public ompl::base::Planner {
   std::unique_ptr<CertifiedSearch> certifiedSearch_;
   std::unique_ptr<CellValidity> validity_;
   std::unique_ptr<GridSearch> gridSearch_;
+  GridPotentialPtr distanceFirstPotential_;
   PotentialFieldAnswer answer_ = PotentialFieldAnswer::None;
   Counts counts_;
 };
