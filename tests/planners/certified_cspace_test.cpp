@@ -4,13 +4,17 @@
 // 0 and in refined cells, at the cells' interiors and on their boundaries and corners.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRM.h>
 
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/planners/cspace/certified_cspace.h"
+#include "mamp/planners/potential_field.h"
 
 namespace mamp::planners {
 namespace {
@@ -249,6 +253,91 @@ TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
   CertifiedCSpace again(workspace, grid, cache);
   again.rasterise();
   EXPECT_EQ(again.stats().layersBuilt, 1u + world.held.size());
+}
+
+/// A valid pose of the world's body, drawn uniformly (nothing if 2000 draws all collide).
+std::optional<Pose2> randomValidPose(std::mt19937& rng, const ob::SpaceInformationPtr& si,
+                                     const Aabb2& area) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  ob::ScopedState<> state(si);
+  for (int i = 0; i < 2000; ++i) {
+    const Pose2 pose{area.min.x() + area.width() * unit(rng),
+                     area.min.y() + area.height() * unit(rng), kTwoPi * unit(rng) - kPi};
+    setPose(state.get(), pose);
+    if (si->isValid(state.get())) return pose;
+  }
+  return std::nullopt;
+}
+
+/// A world split by a wall with one gap, about as wide as the body is thin (sometimes wider,
+/// sometimes narrower): the queries across it are where a proof is wrong if it is unsound.
+RandomWorld gappedWorld(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Scene scene;
+  scene.name = "gapped_" + std::to_string(seed);
+  scene.workspace = {{0, 0}, {20, 12}};
+  MovableObject body;
+  body.name = "BODY";
+  body.polygon = randomBody(rng);
+  body.grasps = {{0, 0}};
+  scene.objects.push_back(body);
+  const Aabb2 extent = boundingBox(body.polygon);
+  const double thin = std::min(extent.width(), extent.height());
+  const double gap = thin * (0.6 + 0.9 * unit(rng));
+  const double thickness = 0.3 + 1.5 * unit(rng);
+  const double low = 2.0 + 6.0 * unit(rng);
+  const double x0 = 10.0 - thickness / 2, x1 = 10.0 + thickness / 2;
+  scene.obstacles.push_back({"wall_low", Polygon{{{x0, 0}, {x1, 0}, {x1, low}, {x0, low}}}});
+  scene.obstacles.push_back(
+      {"wall_high", Polygon{{{x0, low + gap}, {x1, low + gap}, {x1, 12}, {x0, 12}}}});
+  const int rocks = static_cast<int>(unit(rng) * 4);
+  for (int i = 0; i < rocks; ++i) {
+    Polygon p = randomConvex(rng, {20 * unit(rng), 12 * unit(rng)}, 0.3 + 0.8 * unit(rng));
+    if (!exact::polygonDefect(p)) scene.obstacles.push_back({"rock" + std::to_string(i), p});
+  }
+  RandomWorld world;
+  const double clearance = unit(rng) < 0.5 ? -1.0 : 0.02 + 0.05 * unit(rng);
+  world.geometry = std::make_shared<const SceneGeometry>(scene, clearance);
+  return world;
+}
+
+// Every "proved infeasible" is cross-checked by a planner that knows nothing of the certified
+// space: PRM, given 2 s, must find no path either. Queries cross a wall's gap about as wide as
+// the body is thin, so both answers come up.
+TEST(CertifiedCSpaceProperty, EveryProofAcrossRandomGapsIsConfirmedByPrm) {
+  int proofs = 0, solved = 0;
+  for (unsigned seed = 1; seed <= 40 && proofs < 4; ++seed) {
+    const RandomWorld world = gappedWorld(seed);
+    auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
+    std::mt19937 rng(5000 + seed);
+    const auto start = randomValidPose(rng, si, {{0, 0}, {8, 12}});
+    const auto goal = randomValidPose(rng, si, {{12, 0}, {20, 12}});
+    if (!start || !goal) continue;
+    ob::ScopedState<> from(si), to(si);
+    setPose(from.get(), *start);
+    setPose(to.get(), *goal);
+    auto pf = std::make_shared<PotentialField>(si);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(from, to);
+    pf->setProblemDefinition(pdef);
+    pf->setup();
+    // Undecided queries (not found within the limit) are skipped.
+    const ob::PlannerStatus status = pf->ob::Planner::solve(0.5);
+    if (status == ob::PlannerStatus::EXACT_SOLUTION) ++solved;
+    if (!pf->provedInfeasible()) continue;
+    ++proofs;
+    ompl::geometric::SimpleSetup prm(si);
+    prm.setStartAndGoalStates(from, to);
+    prm.setPlanner(std::make_shared<ompl::geometric::PRM>(si));
+    prm.solve(2.0);
+    EXPECT_FALSE(prm.haveExactSolutionPath())
+        << "world " << seed << ": pf proved infeasible, PRM found a path";
+  }
+  EXPECT_GE(proofs, 4) << "too few proofs to cross-check";
+  EXPECT_GE(solved, 2);
+  RecordProperty("proofs", proofs);
+  RecordProperty("solved", solved);
 }
 
 }  // namespace
