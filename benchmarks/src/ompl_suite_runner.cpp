@@ -157,6 +157,7 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   results.timeLimit = timeLimit;
   results.memoryLimit = suite.memoryLimit;
   results.objective = describeObjective(suite);
+  results.warm = suite.warm;
   results.seed = suite.seed;
   if (options.shardCount > 1)
     results.shard =
@@ -202,6 +203,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       if (suite.firstSolution && suite.objective.empty() &&
           planner->params().hasParam("stop_on_each_solution_improvement"))
         planner->params().setParam("stop_on_each_solution_improvement", "1");
+      if (suite.warm && planner->params().hasParam("keep_cache"))
+        planner->params().setParam("keep_cache", "1");
       benchmark.addPlanner(planner);
       planners.push_back(planner);
     }
@@ -218,6 +221,7 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
         run["validity checks INTEGER"] = std::to_string(c.validityChecks);
         run["free moves INTEGER"] = std::to_string(c.freeMoves);
         run["split cells INTEGER"] = std::to_string(c.splits);
+        run["cspace layers built INTEGER"] = std::to_string(c.layersBuilt);
         run["cspace layers reused INTEGER"] = std::to_string(c.layersReused);
         run["proved infeasible BOOLEAN"] = pf->provedInfeasible() ? "1" : "0";
         run["not found at resolution BOOLEAN"] =

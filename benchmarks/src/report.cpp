@@ -90,8 +90,12 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
              : results.objective)
      << "\n"
      << "- times include each planner's own precomputation (PF: its certified C-space and its "
-        "potential, built inside the timed solve); every run starts cold (the planner's clear() "
-        "drops PF's C-space cache); 'solved' means an exact solution; PotentialField's 'proved "
+        "potential, built inside the timed solve); "
+     << (results.warm ? "WARM RUNS (the suite's warm: true): PF keeps its C-space cache across "
+                        "runs, so every run after a query's first reuses the layers built before; "
+                        "its times are not those of a cold start; "
+                      : "every run starts cold (the planner's clear() drops PF's C-space cache); ")
+     << "'solved' means an exact solution; PotentialField's 'proved "
         "infeasible' means start and goal are disconnected through cells that are not FULL, so no "
         "path exists at any resolution; 'not found at resolution' means PF neither solved nor "
         "proved within its time or refinement limit; sampling planners can only time out\n"

@@ -82,6 +82,7 @@ nlohmann::json toJson(const SuiteResults& results) {
           {"time_limit", results.timeLimit},
           {"memory_limit", results.memoryLimit},
           {"objective", results.objective},
+          {"warm", results.warm},
           {"seed", results.seed},
           {"shard", results.shard},
           {"queries", queries}};
@@ -95,6 +96,7 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
   results.timeLimit = j.at("time_limit").get<double>();
   results.memoryLimit = j.value("memory_limit", 0.0);
   results.objective = j.value("objective", "");
+  results.warm = j.value("warm", false);
   results.seed = j.at("seed").get<unsigned>();
   results.shard = j.at("shard").get<std::string>();
   for (const auto& q : j.at("queries")) {

@@ -78,7 +78,7 @@ Suite loadSuite(const std::string& path) {
   const YAML::Node root = reader.parseFile();
   reader.expectMapping(root, "the suite",
                        {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify",
-                        "first_solution", "planners", "queries", "random_worlds",
+                        "first_solution", "warm", "planners", "queries", "random_worlds",
                         "random_arm_queries", "omplapp", "scenes", "configs"});
   Suite suite;
   suite.file = path;
@@ -101,6 +101,7 @@ Suite loadSuite(const std::string& path) {
   if (const auto n = root["simplify"]) suite.simplify = reader.boolean(n, "simplify");
   if (const auto n = root["first_solution"])
     suite.firstSolution = reader.boolean(n, "first_solution");
+  if (const auto n = root["warm"]) suite.warm = reader.boolean(n, "warm");
 
   if (suite.kind == Suite::Kind::Ompl) {
     const YAML::Node list = reader.require(root, "planners", "an ompl suite");

@@ -58,6 +58,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                      &PotentialField::getCentreField, "0,1");
   declareParam<unsigned>("distance_first", this, &PotentialField::setDistanceFirst,
                          &PotentialField::getDistanceFirst, "0:1:1000000");
+  declareParam<bool>("keep_cache", this, &PotentialField::setKeepCache,
+                     &PotentialField::getKeepCache, "0,1");
   declareParam<unsigned>("proof_after", this, &PotentialField::setProofAfter,
                          &PotentialField::getProofAfter, "0:1:1000000000");
 
@@ -135,7 +137,7 @@ void PotentialField::clear() {
   counts_ = Counts{};
   answer_ = PotentialFieldAnswer::None;
   potential_.reset();
-  if (cache_) cache_->clear();
+  if (cache_ && !keepCache_) cache_->clear();
 }
 
 std::string PotentialField::potentialKind() const {

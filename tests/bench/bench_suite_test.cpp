@@ -167,6 +167,36 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
             std::string::npos);  // RRTConnect's parameters, SelfConfig's range
 }
 
+// Every run starts cold unless the suite asks for warm runs; then pf reuses the C-space layers of
+// the runs before, and the report says so.
+TEST(BenchCommand, OnlyWarmSuitesReuseTheCSpaceAcrossRuns) {
+  for (const bool warm : {false, true}) {
+    const std::string suite =
+        writeSuite("name: warmth\nkind: ompl\nruns: 3\ntime_limit: 2.0\nseed: 1\nplanners: [pf]\n" +
+                   std::string(warm ? "warm: true\n" : "") +
+                   "queries:\n  - {scene: " + test::sourcePath("scenes/koga1992.yaml") +
+                   ", object: OBJ_1, at_goal: [OBJ_2]}\n");
+    const std::string out = test::temporaryDirectory() + (warm ? "/warm" : "/cold");
+    const auto result = test::runMamp("bench " + suite + " -o " + out + " -q --no-plots");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const std::string reused = python(
+        "import sqlite3\n"
+        "db = sqlite3.connect('" +
+        out +
+        "/benchmark.db')\n"
+        "r = db.execute('select sum(cspace_layers_reused), sum(cspace_layers_built), count(*) "
+        "from runs').fetchone()\n"
+        "print(r[0] > 0, r[1], r[2])\n");
+    // The proof of this infeasible step builds the fixed obstacles' layer and one per other
+    // object in the first run; a warm suite builds none after it.
+    EXPECT_EQ(reused, warm ? "True 3 3\n" : "False 9 3\n") << reused;
+    std::ifstream report(fs::path(out) / "report.md");
+    std::stringstream text;
+    text << report.rdbuf();
+    EXPECT_EQ(text.str().find("WARM RUNS") != std::string::npos, warm) << text.str();
+  }
+}
+
 TEST(BenchCommand, ShardsSplitTheWorkAndMergeIntoOneReport) {
   const std::string out = test::temporaryDirectory() + "/sharded";
   const std::string suite = test::sourcePath("tests/data/bench/tiny_suite.yaml");

@@ -47,6 +47,7 @@ struct SuiteResults {
   double timeLimit = 0.0;
   double memoryLimit = 0.0;  // MB per run (OMPL's Benchmark stops a planner past it)
   std::string objective;     // how runs end: first solution, an objective, or the defaults
+  bool warm = false;         // PotentialField kept its C-space cache across runs
   unsigned seed = 0;
   std::string shard;  // "k/N", or "" for the whole suite
   std::vector<QueryResults> queries;

@@ -68,6 +68,9 @@ struct Suite {
   unsigned seed = 1;
   bool simplify = true;
   bool firstSolution = true;  // anytime planners stop at their first solution
+  /// Warm runs: PotentialField keeps its C-space cache across runs (keep_cache), so runs after the
+  /// first reuse the layers it built. Off by default: every run starts cold.
+  bool warm = false;
   /// An optimization objective for every query instead (OMPL.app cfgs): "length",
   /// "max_min_clearance" or "mechanical_work", with its cost threshold (OMPL's default when
   /// absent). With neither this nor first_solution the planners use their own defaults.

@@ -105,6 +105,9 @@ class PotentialField : public ompl::base::Planner {
   /// `grid_nf1` only: expand this many cells on the state-space distance before building the NF1
   /// (which checks every reachable cell first); 0 builds it at once.
   void setDistanceFirst(unsigned expansions) { distanceFirst_ = expansions; }
+  /// Keep the C-space cache on clear() (benchmark warm runs); off, clear() empties it.
+  void setKeepCache(bool keep) { keepCache_ = keep; }
+  bool getKeepCache() const { return keepCache_; }
   unsigned getDistanceFirst() const { return distanceFirst_; }
   unsigned getProofAfter() const { return proofAfter_; }
 
@@ -167,6 +170,7 @@ class PotentialField : public ompl::base::Planner {
   unsigned maxRefinement_{5};
   unsigned proofAfter_{128};
   unsigned distanceFirst_{64};
+  bool keepCache_{false};
 
   GridPotentialPtr customPotential_;
   GridPotentialPtr potential_;
