@@ -11,8 +11,16 @@ add_library(mamp_sequencing
   src/plan_validator.cpp
   src/schedule.cpp
   src/transfer_planner.cpp
+  src/validation/body_states.cpp
+  src/validation/hold_checks.cpp
+  src/validation/interval_checks.cpp
+  src/validation/plan_structure.cpp
+  src/validation/state_geometry.cpp
+  src/validation/validation_context.cpp
+  src/validation/violation_log.cpp
 )
-target_include_directories(mamp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(mamp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mamp_sequencing
   PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json)
 mamp_set_warnings(mamp_sequencing)

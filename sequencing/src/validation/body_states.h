@@ -1,0 +1,32 @@
+// The bodies at one checked state, in the form the exact geometry tests take: an arm's link
+// capsules and the points that bound their motion, an object's polygon in the world frame. Each
+// comes with bounding boxes, the cheap filter before every exact test.
+#pragma once
+
+#include <array>
+
+#include "mamp/core/aabb.h"
+#include "mamp/core/capsule.h"
+#include "mamp/core/polygon.h"
+#include "mamp/core/scene.h"
+
+namespace mamp::sequencing::validation {
+
+struct ArmState {
+  Vec2 elbow;
+  Vec2 wrist;
+  double wristAngle = 0.0;
+  std::array<Capsule, 2> links;
+  std::array<Aabb2, 2> linkBoxes;
+  Aabb2 box;
+};
+
+struct ObjectState {
+  Polygon world;
+  Aabb2 box;
+};
+
+ArmState makeArmState(const Arm& arm, const ArmConfig& q);
+ObjectState makeObjectState(const MovableObject& object, const Pose2& pose);
+
+}  // namespace mamp::sequencing::validation
