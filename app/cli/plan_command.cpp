@@ -88,12 +88,21 @@ class PlanCommand : public Command {
     const auto& t = result.times;
     std::cout << "seconds     checks " << t.preliminaryChecks << ", sequencing " << t.sequencing
               << ", arm planning " << t.armPlanning << ", parallelization " << t.parallelization
-              << ", frames " << t.frames << ", total " << t.total << "\n";
+              << ", frames " << t.frames << ", validation " << t.validation << ", total " << t.total
+              << "\n";
     if (result.parallelization) {
       const auto& p = *result.parallelization;
       std::cout << "parallel    " << p.strategy << " overlap; " << p.mergedReturns
                 << " returns to rest dropped, " << p.waits << " arms wait in place, "
-                << p.simulations << " schedules simulated\n";
+                << p.simulations << " schedules simulated; validator: " << p.stepsChecked
+                << " steps checked, " << p.stepsDiscarded << " discarded, " << p.candidatesDiscarded
+                << " whole candidates discarded\n";
+      if (!p.firstDiscarded.empty())
+        std::cout << "  first discarded step: " << p.firstDiscarded << "\n";
+      for (const auto& c : p.candidates)
+        if (c.validated && !c.valid)
+          std::cout << "  discarded " << c.strategy << " (" << c.makespan
+                    << " s): " << c.firstViolation << "\n";
       for (const auto& o : p.overlaps)
         std::cout << "  overlap   " << o.second << " starts " << o.overlap << " s before "
                   << o.first << " ends (" << o.firstDuration << " s)\n";
@@ -102,7 +111,7 @@ class PlanCommand : public Command {
               << " s, ratio " << std::setprecision(3) << plan.makespan / result.sequentialMakespan
               << std::setprecision(2) << ", " << plan.frames.size() << " frames\n";
 
-    const ValidationReport report = validatePlan(scene, plan);
+    const ValidationReport& report = result.validation;  // the pipeline validated its plan
     if (!output_.empty()) {
       writePlan(plan, scene, output_);
       std::cout << "wrote       " << output_ << "\n";

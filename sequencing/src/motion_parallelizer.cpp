@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 
 #include <ompl/base/ScopedState.h>
 
@@ -16,6 +18,9 @@ namespace ob = ompl::base;
 namespace {
 
 constexpr double kTimeSlack = 1e-9;
+// The least time between a change of what holds an object and the end (or start) of a carry of
+// it: well above the 1e-9 s within which frame breaks merge, so that a frame falls between.
+constexpr double kChangeGap = 1e-6;
 
 bool sameConfig(const ArmConfig& a, const ArmConfig& b) {
   return jointTravelTime(a, b, 1.0) < 1e-9;
@@ -27,61 +32,203 @@ bool sharesArm(const std::vector<int>& a, const std::vector<int>& b) {
   return false;
 }
 
+/// The first index in [low, high] at which `works` holds, by bisection (`works(high)` is taken to
+/// hold: it is the start the path already has).
+template <typename Works>
+std::size_t earliest(std::size_t low, std::size_t high, Works works) {
+  while (low < high) {
+    const std::size_t mid = (low + high) / 2;
+    if (works(mid))
+      high = mid;
+    else
+      low = mid + 1;
+  }
+  return high;
+}
+
 }  // namespace
 
 MotionParallelizer::MotionParallelizer(SceneGeometryPtr geometry, PipelineConfig config)
     : geometry_(std::move(geometry)), config_(std::move(config)) {
   step_ = planners::resolvedCollisionStep(config_.planning, geometry_->scene().workspace);
+  maxStep_ = resolvedMaxStep(config_, geometry_->scene().workspace);
 }
 
-Schedule MotionParallelizer::parallelize(Schedule schedule, ParallelizationReport& report) const {
+ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
+                                                 const std::vector<int>& sequence,
+                                                 ParallelizationReport& report) const {
+  const Scene& scene = geometry_->scene();
   report.sequentialMakespan = schedule.makespan();
-  dropReturnsToRest(schedule, report);
+  struct Offer {
+    std::string strategy;
+    Schedule schedule;
+    std::vector<OverlapRecord> overlaps;
+  };
+  std::vector<Offer> offers;
+  Schedule merged = schedule;
+  dropReturnsToRest(merged, report);
   const std::string& strategy = config_.parallelizer;
-  std::optional<Schedule> best;
   if (strategy == "backward" || strategy == "best") {
-    ParallelizationReport backward = report;
-    Schedule candidate = schedule;
-    overlapBackward(candidate, backward);
-    report = backward;
-    report.strategy = "backward";
-    best = std::move(candidate);
+    ParallelizationReport steps;
+    Schedule candidate = merged;
+    overlapBackward(candidate, steps);
+    report.simulations += steps.simulations;
+    report.stepsChecked += steps.stepsChecked;
+    report.stepsDiscarded += steps.stepsDiscarded;
+    if (report.firstDiscarded.empty()) report.firstDiscarded = steps.firstDiscarded;
+    offers.push_back({"backward", std::move(candidate), steps.overlaps});
   }
   if (strategy == "forward" || strategy == "best") {
-    ParallelizationReport forward = report;
-    forward.overlaps.clear();
-    Schedule candidate = schedule;
-    overlapForward(candidate, forward);
-    if (!best || candidate.makespan() < best->makespan() - 1e-9) {
-      forward.simulations =
-          report.simulations + forward.simulations - (best ? report.simulations : 0);
-      report = forward;
-      report.strategy = "forward";
-      best = std::move(candidate);
-    }
+    ParallelizationReport steps;
+    Schedule candidate = merged;
+    overlapForward(candidate, steps);
+    report.simulations += steps.simulations;
+    report.stepsChecked += steps.stepsChecked;
+    report.stepsDiscarded += steps.stepsDiscarded;
+    if (report.firstDiscarded.empty()) report.firstDiscarded = steps.firstDiscarded;
+    offers.push_back({"forward", std::move(candidate), steps.overlaps});
   }
-  report.parallelMakespan = best->makespan();
-  return std::move(*best);
+  offers.push_back({"returns dropped", std::move(merged), {}});
+  offers.push_back({"sequential", std::move(schedule), {}});
+  std::stable_sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) {
+    return a.schedule.makespan() < b.schedule.makespan() - 1e-9;
+  });
+
+  // Shortest first; the first the validator accepts whole is the result. The sequential schedule
+  // is valid by construction: it is the last resort, and is returned with its report even if not.
+  std::optional<ParallelizedPlan> chosen;
+  for (Offer& offer : offers) {
+    CandidateRecord record{offer.strategy, offer.schedule.makespan(), false, false, ""};
+    if (!chosen) {
+      Plan plan = planOf(scene, offer.schedule, sequence, maxStep_, config_.maxJointSpeed);
+      ValidationReport validation = validatePlan(scene, plan);
+      record.validated = true;
+      record.valid = validation.valid();
+      if (!record.valid) {
+        ++report.candidatesDiscarded;
+        if (!validation.violations.empty())
+          record.firstViolation = formatViolation(validation.violations.front());
+      }
+      if (record.valid || offer.strategy == "sequential") {
+        report.strategy = offer.strategy;
+        report.overlaps = offer.overlaps;
+        chosen =
+            ParallelizedPlan{std::move(offer.schedule), std::move(plan), std::move(validation)};
+      }
+    }
+    report.candidates.push_back(std::move(record));
+  }
+  report.parallelMakespan = chosen->schedule.makespan();
+  return std::move(*chosen);
+}
+
+bool MotionParallelizer::stretchValid(const Schedule& candidate, double from, double to,
+                                      ParallelizationReport& report) const {
+  // One frame break more on either side: the intervals next to the stretch may have changed too
+  // (a path now starting at `from` splits the interval that held it). Beyond them the candidate's
+  // frames are its parent's, or its parent's moved rigidly in time.
+  const std::vector<double> breaks = frameBreaks(candidate);
+  auto a = std::lower_bound(breaks.begin(), breaks.end(), from);
+  if (a != breaks.begin()) --a;
+  auto b = std::upper_bound(breaks.begin(), breaks.end(), to);
+  if (b == breaks.end()) --b;
+  const Scene& scene = geometry_->scene();
+  Plan stretch;
+  stretch.scene = scene.name;
+  stretch.maxStep = maxStep_;
+  stretch.maxJointSpeed = config_.maxJointSpeed;
+  stretch.makespan = candidate.makespan();
+  stretch.events = candidate.planEvents();
+  stretch.frames = sampleFrames(scene, candidate, maxStep_, *a, *b);
+  ++report.stepsChecked;
+  ValidationOptions options;
+  options.maxViolations = 1;
+  const ValidationReport verdict = validateFrames(scene, stretch, options);
+  if (verdict.valid()) return true;
+  ++report.stepsDiscarded;
+  if (report.firstDiscarded.empty() && !verdict.violations.empty())
+    report.firstDiscarded = formatViolation(verdict.violations.front());
+  return false;
 }
 
 bool MotionParallelizer::respectsOrder(const Schedule& schedule) {
   const Scene& scene = schedule.scene();
-  std::vector<std::vector<std::pair<double, double>>> perArm(scene.arms.size());
-  std::vector<std::vector<std::pair<double, double>>> perObject(scene.objects.size());
-  for (const auto& m : schedule.motions()) {
-    for (int arm : m.motion.arms) perArm[arm].emplace_back(m.start, m.end());
-    if (m.motion.kind == Motion::Kind::Carry)
-      perObject[m.motion.object].emplace_back(m.start, m.end());
+  const auto& motions = schedule.motions();
+  std::map<int, std::size_t> indexOf;
+  for (std::size_t i = 0; i < motions.size(); ++i) indexOf[motions[i].id] = i;
+
+  // An arm's motions keep their list order, one after the other.
+  std::vector<double> armFree(scene.arms.size(), -std::numeric_limits<double>::infinity());
+  for (const auto& m : motions)
+    for (int arm : m.motion.arms) {
+      if (m.start < armFree[arm] - kTimeSlack) return false;
+      armFree[arm] = m.end();
+    }
+
+  // While an arm holds an object (from the event at which it takes hold to the one at which it
+  // lets go), it moves only in carries.
+  std::vector<std::vector<std::pair<double, double>>> holds(scene.arms.size());
+  std::vector<std::optional<std::pair<int, double>>> open(scene.arms.size());  // object, since
+  // Per object, when arms take hold of it and when they let go.
+  std::vector<std::vector<double>> takes(scene.objects.size()), lettingGo(scene.objects.size());
+  for (const auto& e : schedule.events()) {
+    const double t = schedule.eventTime(e);
+    for (int arm : e.event.fromArms)
+      if (open[arm] && open[arm]->first == e.event.object) {
+        holds[arm].emplace_back(open[arm]->second, t);
+        open[arm].reset();
+        lettingGo[e.event.object].push_back(t);
+      }
+    for (const auto& [arm, hold] : e.event.holdsTaken) {
+      if (open[arm]) return false;  // takes hold of a second object
+      open[arm] = std::make_pair(hold.object, t);
+      takes[e.event.object].push_back(t);
+    }
   }
-  // An arm does one thing at a time (in any order); an object's carries keep their list order.
-  for (auto& intervals : perArm) {
-    std::sort(intervals.begin(), intervals.end());
-    for (std::size_t i = 1; i < intervals.size(); ++i)
-      if (intervals[i].first < intervals[i - 1].second - kTimeSlack) return false;
+  // What holds an object changes only while it stands still: a carry may end as arms let go of
+  // it and start as arms take hold, not the other way round (then the frame of the change would
+  // see it move with other holders), so in a handoff in the air the giver's carry has ended and
+  // the receiver's has not begun when both hold it.
+  for (const auto& m : motions) {
+    if (m.motion.kind != Motion::Kind::Carry) continue;
+    for (double t : takes[m.motion.object])
+      if (std::abs(m.end() - t) < kChangeGap) return false;
+    for (double t : lettingGo[m.motion.object])
+      if (std::abs(m.start - t) < kChangeGap) return false;
   }
-  for (const auto& carries : perObject)
-    for (std::size_t i = 1; i < carries.size(); ++i)
-      if (carries[i].first < carries[i - 1].second - kTimeSlack) return false;
+  for (std::size_t arm = 0; arm < open.size(); ++arm)
+    if (open[arm]) holds[arm].emplace_back(open[arm]->second, schedule.makespan());
+  for (auto& list : holds) std::sort(list.begin(), list.end());
+  for (std::size_t arm = 0; arm < holds.size(); ++arm)
+    for (std::size_t i = 1; i < holds[arm].size(); ++i)
+      if (holds[arm][i].first < holds[arm][i - 1].second - kTimeSlack) return false;
+  for (const auto& m : motions) {
+    if (m.motion.kind != Motion::Kind::Transit) continue;
+    for (const auto& [since, until] : holds[m.motion.arms.front()])
+      if (m.start < until - kTimeSlack && m.end() > since + kTimeSlack) return false;
+  }
+
+  // Each object's carries and events keep their list order in time.
+  struct Step {
+    std::size_t key;  // list position: 3 * motion index, +0 event at its start, +1 the motion
+                      // itself, +2 event at its end
+    double in, out;
+  };
+  std::vector<std::vector<Step>> perObject(scene.objects.size());
+  for (std::size_t i = 0; i < motions.size(); ++i)
+    if (motions[i].motion.kind == Motion::Kind::Carry)
+      perObject[motions[i].motion.object].push_back(
+          {3 * i + 1, motions[i].start, motions[i].end()});
+  for (const auto& e : schedule.events()) {
+    const double t = schedule.eventTime(e);
+    perObject[e.event.object].push_back({3 * indexOf.at(e.motionId) + (e.atEnd ? 2 : 0), t, t});
+  }
+  for (auto& steps : perObject) {
+    std::stable_sort(steps.begin(), steps.end(),
+                     [](const Step& a, const Step& b) { return a.key < b.key; });
+    for (std::size_t i = 1; i < steps.size(); ++i)
+      if (steps[i].in < steps[i - 1].out - kTimeSlack) return false;
+  }
   return true;
 }
 
@@ -164,10 +311,22 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule,
     const ArmConfig y = out.motion.finalConfig(0);
     std::vector<ArmConfig> others = schedule.stateAt(out.start).arms;
     others[arm] = x;
+    // Events ride on motions: the return itself carries none (releases ride on carries, the
+    // receiver's arrival at a handoff on a transit to a grasp), and the way out keeps its id.
+    const int backId = back.id;
+    if (std::any_of(schedule.events().begin(), schedule.events().end(),
+                    [&](const ScheduledEvent& e) { return e.motionId == backId; }))
+      continue;
     Schedule candidate = schedule;
     auto& motions = candidate.motions();
     if (sameConfig(x, y)) {
-      motions.erase(motions.begin() + static_cast<std::ptrdiff_t>(j));
+      // Already there: the way out becomes a motion of no duration.
+      Motion stay;
+      stay.kind = Motion::Kind::Transit;
+      stay.arms = {arm};
+      stay.configs = {{y}};
+      stay.times = {0.0};
+      motions[j].motion = std::move(stay);
     } else {
       auto si = makeArmSpaceInformation(geometry_, arm, others, {config_.planning.collisionStep});
       ob::ScopedState<> start(si), goal(si);
@@ -187,16 +346,16 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule,
       direct.configs.back() = {y};
       timeMotion(direct, config_.maxJointSpeed);
       motions[j].motion = std::move(direct);
-      motions[j].id = candidate.newMotionId();
     }
     motions.erase(motions.begin() + static_cast<std::ptrdiff_t>(i));
     candidate.retimeSequentially();
+    // From where the return was to where the arm has arrived: the arm waits at X meanwhile.
     const double from = i < motions.size() ? motions[i].start : candidate.makespan();
-    const double to = sameConfig(x, y)
-                          ? (j - 1 < motions.size() ? motions[j - 1].start : candidate.makespan())
-                          : motions[j - 1].end();
+    const double to = motions[j - 1].end();
     ++report.simulations;
-    if (!collisionFree(candidate, from, to)) continue;
+    if (!respectsOrder(candidate) || !collisionFree(candidate, from, to) ||
+        !stretchValid(candidate, from, to, report))
+      continue;
     const bool consecutive = j == i + 1;
     schedule = std::move(candidate);
     ++(consecutive ? report.mergedReturns : report.waits);
@@ -270,20 +429,18 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
         candidate.motions()[i].start += offset - current;
       return candidate;
     };
-    const auto works = [&](double offset) {
+    const auto works = [&](std::size_t i) {
       ++report.simulations;
-      const Schedule candidate = shifted(offset);
+      const Schedule candidate = shifted(offsets[i]);
       return respectsOrder(candidate) && collisionFree(candidate, firstStart, firstEnd);
     };
-    std::size_t low = 0, high = offsets.size() - 1;  // offsets[high] (sequential) works
-    while (low < high) {
-      const std::size_t mid = (low + high) / 2;
-      if (works(offsets[mid]))
-        high = mid;
-      else
-        low = mid + 1;
-    }
-    const double offset = offsets[high];
+    // The earliest start the simulation accepts; if the validator rejects it, the earliest
+    // after it, and so on up to the current start (the parent schedule, valid).
+    const std::size_t last = offsets.size() - 1;
+    std::size_t pick = earliest(0, last, works);
+    while (pick < last && !stretchValid(shifted(offsets[pick]), firstStart, firstEnd, report))
+      pick = earliest(pick + 1, last, works);
+    const double offset = offsets[pick];
     if (offset < current - 1e-9) schedule = shifted(offset);
     report.overlaps.push_back({describe(schedule, first), describe(schedule, second),
                                firstEnd - firstStart,
@@ -299,11 +456,8 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
   for (std::size_t k = 1; k < paths.size(); ++k) {
     const Task& task = paths[k];
     const double current = motions[task.begin].start;
-    double duration = 0.0;
-    for (std::size_t i = task.begin; i < task.end; ++i)
-      duration = std::max(duration, motions[i].end() - current);
     // Not before the path before it starts, nor before its arms are free and its objects put down.
-    double earliest = motions[paths[k - 1].begin].start;
+    double notBefore = motions[paths[k - 1].begin].start;
     std::vector<double> carriedUntil(objectCount, 0.0);
     std::vector<int> carried;
     for (std::size_t i = task.begin; i < task.end; ++i)
@@ -311,23 +465,25 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
         carried.push_back(motions[i].motion.object);
     for (std::size_t i = 0; i < task.begin; ++i) {
       const Motion& m = motions[i].motion;
-      if (sharesArm(m.arms, task.arms)) earliest = std::max(earliest, motions[i].end());
+      if (sharesArm(m.arms, task.arms)) notBefore = std::max(notBefore, motions[i].end());
       if (m.kind == Motion::Kind::Carry &&
           std::find(carried.begin(), carried.end(), m.object) != carried.end())
-        earliest = std::max(earliest, motions[i].end());
+        notBefore = std::max(notBefore, motions[i].end());
     }
-    if (earliest >= current - 1e-9) continue;  // already as early as its arms and objects allow
+    if (notBefore >= current - 1e-9) continue;  // already as early as its arms and objects allow
     std::vector<double> starts;
     constexpr int kGrid = 64;
-    for (int g = 0; g <= kGrid; ++g) starts.push_back(earliest + (current - earliest) * g / kGrid);
+    for (int g = 0; g <= kGrid; ++g)
+      starts.push_back(notBefore + (current - notBefore) * g / kGrid);
     for (std::size_t i = 0; i < task.begin; ++i)
       for (double tau : motions[i].motion.times)
-        if (motions[i].start + tau > earliest && motions[i].start + tau < current)
+        if (motions[i].start + tau > notBefore && motions[i].start + tau < current)
           starts.push_back(motions[i].start + tau);
     std::sort(starts.begin(), starts.end());
 
     // While this path is placed, later ones wait until everything placed has ended (where the
     // sequential plan would run them: always collision-free, the arms parked as there).
+    // Returns when the later paths resume.
     const auto placeAt = [&](Schedule& target, double start) {
       auto& cm = target.motions();
       double end = 0.0;
@@ -339,22 +495,28 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
         const double tail = end - cm[task.end].start;
         for (std::size_t i = task.end; i < cm.size(); ++i) cm[i].start += tail;
       }
+      return end;
     };
-    const auto works = [&](double start) {
-      ++report.simulations;
+    // Checked from the new start until the later paths resume, when everything placed has
+    // ended: the paths placed before may still move after this one has ended.
+    const auto placed = [&](double start) {
       Schedule candidate = schedule;
-      placeAt(candidate, start);
-      return respectsOrder(candidate) && collisionFree(candidate, start, start + duration);
+      const double resume = placeAt(candidate, start);
+      return std::make_pair(std::move(candidate), resume);
     };
-    std::size_t low = 0, high = starts.size() - 1;  // starting where it is always works
-    while (low < high) {
-      const std::size_t mid = (low + high) / 2;
-      if (works(starts[mid]))
-        high = mid;
-      else
-        low = mid + 1;
+    const auto works = [&](std::size_t i) {
+      ++report.simulations;
+      const auto [candidate, resume] = placed(starts[i]);
+      return respectsOrder(candidate) && collisionFree(candidate, starts[i], resume);
+    };
+    const std::size_t last = starts.size() - 1;  // starting where it is always works
+    std::size_t pick = earliest(0, last, works);
+    while (pick < last) {
+      const auto [candidate, resume] = placed(starts[pick]);
+      if (stretchValid(candidate, starts[pick], resume, report)) break;
+      pick = earliest(pick + 1, last, works);
     }
-    const double start = starts[high];
+    const double start = starts[pick];
     placeAt(schedule, start);
     const Task& before = paths[k - 1];
     double beforeEnd = 0.0;

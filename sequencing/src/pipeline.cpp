@@ -117,25 +117,27 @@ PipelineResult ManipulationPipeline::run() {
   }
   result.sequentialMakespan = schedule.makespan();
 
+  // Either way the plan is validated before it is returned: every candidate a parallelizer
+  // offers, shortest first, until one is valid (the sequential plan, valid by construction, last).
   if (config_.parallelize) {
     t0 = Clock::now();
     ParallelizationReport report;
-    schedule = MotionParallelizer(geometry_, config_).parallelize(std::move(schedule), report);
+    ParallelizedPlan chosen =
+        MotionParallelizer(geometry_, config_).parallelize(std::move(schedule), *sequence, report);
     result.parallelization = report;
+    result.plan = std::move(chosen.plan);
+    result.validation = std::move(chosen.validation);
     times_.parallelization = secondsSince(t0);
+  } else {
+    t0 = Clock::now();
+    result.plan = planOf(scene, schedule, *sequence, resolvedMaxStep(config_, scene.workspace),
+                         config_.maxJointSpeed);
+    times_.frames = secondsSince(t0);
+    t0 = Clock::now();
+    result.validation = validatePlan(scene, *result.plan);
+    times_.validation = secondsSince(t0);
   }
-
-  t0 = Clock::now();
-  const double maxStep = resolvedMaxStep(config_, scene.workspace);
-  Plan plan;
-  plan.scene = scene.name;
-  plan.sequence = *sequence;
-  plan.maxStep = maxStep;
-  plan.maxJointSpeed = config_.maxJointSpeed;
-  plan.frames = sampleFrames(scene, schedule, maxStep);
-  plan.events = schedule.planEvents();
-  plan.makespan = plan.frames.back().t;
-  times_.frames = secondsSince(t0);
+  Plan& plan = *result.plan;
   result.makespan = plan.makespan;
 
   times_.total = secondsSince(start);
@@ -161,13 +163,25 @@ PipelineResult ManipulationPipeline::run() {
                           {"second", o.second},
                           {"first_duration", o.firstDuration},
                           {"overlap", o.overlap}});
+    nlohmann::json candidates = nlohmann::json::array();
+    for (const auto& c : p.candidates) {
+      nlohmann::json record = {{"strategy", c.strategy}, {"makespan", c.makespan}};
+      if (c.validated) record["valid"] = c.valid;
+      if (!c.firstViolation.empty()) record["first_violation"] = c.firstViolation;
+      candidates.push_back(record);
+    }
     plan.stats["parallelization"] = {{"strategy", p.strategy},
                                      {"merged_returns", p.mergedReturns},
                                      {"waits", p.waits},
                                      {"simulations", p.simulations},
+                                     {"steps_checked", p.stepsChecked},
+                                     {"steps_discarded", p.stepsDiscarded},
+                                     {"candidates_discarded", p.candidatesDiscarded},
+                                     {"candidates", candidates},
                                      {"overlaps", overlaps}};
+    if (!p.firstDiscarded.empty())
+      plan.stats["parallelization"]["first_step_discarded"] = p.firstDiscarded;
   }
-  result.plan = std::move(plan);
   result.outcome = PipelineResult::Outcome::Planned;
   return result;
 }

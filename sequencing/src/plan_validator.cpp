@@ -73,6 +73,31 @@ std::string ValidationReport::summary() const {
   return out;
 }
 
+namespace {
+
+/// Every frame of the plan and every interval between consecutive frames.
+void checkFramesAndIntervals(validation::ValidationContext& context,
+                             validation::HoldChecks& holds) {
+  using namespace validation;
+  const auto& frames = context.plan.frames;
+  context.computeFrameStates();
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const int frame = static_cast<int>(k);
+    ++context.framesChecked;
+    ++context.statesChecked;
+    checkStateGeometry(context, frames[k].t, CheckPoint::atFrame(frame), frameView(context, frame));
+    holds.checkFrame(frame);
+    if (k + 1 == frames.size()) continue;
+    holds.checkMotionHeld(frame);
+    checkFrameDensity(context, frame);
+    checkJointSpeed(context, frame);
+    holds.checkHoldChanges(frame);
+    checkStatesBetween(context, frame);
+  }
+}
+
+}  // namespace
+
 ValidationReport validatePlan(const Scene& scene, const Plan& plan,
                               const ValidationOptions& options) {
   using namespace validation;
@@ -82,24 +107,23 @@ ValidationReport validatePlan(const Scene& scene, const Plan& plan,
   checkEventOrder(context);
   checkFrameTiming(context);
   if (framesUsable && !plan.frames.empty()) {
-    context.computeFrameStates();
-    checkInitialAndFinalStates(context);
     HoldChecks holds(context);
-    for (std::size_t k = 0; k < plan.frames.size(); ++k) {
-      const int frame = static_cast<int>(k);
-      ++context.framesChecked;
-      ++context.statesChecked;
-      checkStateGeometry(context, plan.frames[k].t, CheckPoint::atFrame(frame),
-                         frameView(context, frame));
-      holds.checkFrame(frame);
-      if (k + 1 == plan.frames.size()) continue;
-      holds.checkMotionHeld(frame);
-      checkFrameDensity(context, frame);
-      checkJointSpeed(context, frame);
-      holds.checkHoldChanges(frame);
-      checkStatesBetween(context, frame);
-    }
+    checkInitialAndFinalStates(context);
+    checkFramesAndIntervals(context, holds);
     holds.checkFirstHolds();
+  }
+  return context.log.finish(options.maxViolations, context.framesChecked, context.statesChecked);
+}
+
+ValidationReport validateFrames(const Scene& scene, const Plan& stretch,
+                                const ValidationOptions& options) {
+  using namespace validation;
+  ValidationContext context(scene, stretch, options);
+  const bool framesUsable = checkPlanStructure(context);
+  checkEventOrder(context);
+  if (framesUsable && !stretch.frames.empty()) {
+    HoldChecks holds(context);
+    checkFramesAndIntervals(context, holds);
   }
   return context.log.finish(options.maxViolations, context.framesChecked, context.statesChecked);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -36,7 +37,7 @@ void Schedule::appendSequentially(const ObjectTransfer& transfer) {
       t += item.motion->duration();
       for (auto& e : pending) events_.push_back({std::move(e), id, false});
       pending.clear();
-    } else if (item.event && item.event->type == EventType::Release && !motions_.empty()) {
+    } else if (item.event && item.event->endsMotion && !motions_.empty()) {
       events_.push_back({*item.event, motions_.back().id, true});
     } else if (item.event) {
       pending.push_back(*item.event);
@@ -139,10 +140,14 @@ WorldState ScheduleTimeline::stateAt(double t) const {
   // Event and frame times come from different sums of the same durations: compare them with a
   // little slack, so that a grasp holds at its own instant and a release only after it.
   constexpr double kSlack = 1e-9;
+  // An event lets go only of its own object: an arm that let go of one object earlier and holds
+  // the next one by now keeps it.
   for (const auto& [when, e] : events_) {
     if (when > t + kSlack) break;
     if (when < t - kSlack)
-      for (int arm : e->fromArms) state.holding[arm].reset();
+      for (int arm : e->fromArms)
+        if (state.holding[arm] && state.holding[arm]->object == e->object)
+          state.holding[arm].reset();
     for (const auto& [arm, hold] : e->holdsTaken) state.holding[arm] = hold;
   }
   return state;
@@ -190,7 +195,7 @@ void fillBetween(const Scene& scene, const ScheduleTimeline& schedule, double ma
 
 }  // namespace
 
-std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep) {
+std::vector<double> frameBreaks(const Schedule& schedule) {
   std::vector<double> breaks{0.0, schedule.makespan()};
   for (const auto& m : schedule.motions())
     for (double tau : m.motion.times) breaks.push_back(m.start + tau);
@@ -199,6 +204,23 @@ std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule
   std::vector<double> times;
   for (double t : breaks)
     if (times.empty() || t - times.back() > 1e-9) times.push_back(t);
+  return times;
+}
+
+std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep) {
+  return sampleFrames(scene, schedule, maxStep, -std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::infinity());
+}
+
+std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep,
+                                    double from, double to) {
+  const std::vector<double> all = frameBreaks(schedule);
+  // The breaks around [from, to]: the first at or before `from`, the last at or after `to`.
+  auto first = std::upper_bound(all.begin(), all.end(), from);
+  if (first != all.begin()) --first;
+  auto last = std::lower_bound(all.begin(), all.end(), to);
+  if (last == all.end()) --last;
+  const std::vector<double> times(first, last + 1);
 
   const ScheduleTimeline timeline(schedule);
   std::vector<PlanFrame> frames;
@@ -211,6 +233,19 @@ std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule
     previous = next;
   }
   return frames;
+}
+
+Plan planOf(const Scene& scene, const Schedule& schedule, const std::vector<int>& sequence,
+            double maxStep, double maxJointSpeed) {
+  Plan plan;
+  plan.scene = scene.name;
+  plan.sequence = sequence;
+  plan.maxStep = maxStep;
+  plan.maxJointSpeed = maxJointSpeed;
+  plan.frames = sampleFrames(scene, schedule, maxStep);
+  plan.events = schedule.planEvents();
+  plan.makespan = plan.frames.back().t;
+  return plan;
 }
 
 }  // namespace mamp::sequencing

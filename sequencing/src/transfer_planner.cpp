@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <ompl/base/ScopedState.h>
 
@@ -96,6 +97,7 @@ class TransferPlanner::Builder {
   struct Interval {
     int grasp;
     std::size_t from, to;  // sample indices, inclusive
+    bool inAir;            // taken over from the interval before in the air, at `from`
   };
 
   bool fail(const std::string& why) {
@@ -196,6 +198,35 @@ class TransferPlanner::Builder {
     return end;
   }
 
+  /// The receiver of a one-arm object can take it in the air at sample s: another arm, on another
+  /// grasp point, both arms' configurations clear of each other, so that both hold at once.
+  bool handsInAir(int from, int to, std::size_t s) {
+    const ArmHold& giver = grasps_[from].holds.front();
+    const ArmHold& receiver = grasps_[to].holds.front();
+    if (scene_.objects[object_].armsRequired != 1 || giver.arm == receiver.arm ||
+        giver.graspPoint == receiver.graspPoint)
+      return false;
+    const auto& a = configsAt(from, s);
+    const auto& b = configsAt(to, s);
+    return a && b && !geometry_.armsCollide(giver.arm, a->front(), receiver.arm, b->front());
+  }
+
+  /// The latest sample of `current` from which another grasp takes over and stays valid past its
+  /// end, with the grasp valid longest from there; with `inAir`, only handoffs in the air count.
+  std::optional<Interval> takeover(const Interval& current, bool inAir) {
+    std::optional<Interval> next;
+    for (std::size_t s = current.to + 1;
+         s-- > current.from + (intervals_.size() > 1 ? 1 : 0) && !next;) {
+      for (int g = 0; g < static_cast<int>(grasps_.size()); ++g) {
+        if (g == current.grasp || !configsAt(g, s)) continue;
+        if (inAir && !handsInAir(current.grasp, g, s)) continue;
+        const std::size_t end = runEnd(g, s);
+        if (end > current.to && (!next || end > next->to)) next = Interval{g, s, end, inAir};
+      }
+    }
+    return next;
+  }
+
   bool chooseGrasps() {
     const std::size_t last = poses_.size() - 1;
     int best = -1;
@@ -206,21 +237,15 @@ class TransferPlanner::Builder {
       if (best < 0 || end > bestEnd) best = g, bestEnd = end;
     }
     if (best < 0) return fail("no grasp of " + name() + " is realisable at its initial pose");
-    intervals_.push_back({best, 0, bestEnd});
+    intervals_.push_back({best, 0, bestEnd, false});
     while (intervals_.back().to < last) {
       const Interval& current = intervals_.back();
-      // Switch as late as possible (just before the grasp fails), to the grasp valid longest.
-      int next = -1;
-      std::size_t at = 0, nextEnd = 0;
-      for (std::size_t s = current.to + 1;
-           s-- > current.from + (intervals_.size() > 1 ? 1 : 0) && next < 0;) {
-        for (int g = 0; g < static_cast<int>(grasps_.size()); ++g) {
-          if (g == current.grasp || !configsAt(g, s)) continue;
-          const std::size_t end = runEnd(g, s);
-          if (end > current.to && (next < 0 || end > nextEnd)) next = g, at = s, nextEnd = end;
-        }
-      }
-      if (next < 0) {
+      // A handoff in the air where one is possible (the paper's: the receiver comes while the
+      // giver holds); otherwise switch as late as possible (just before the grasp fails), to the
+      // grasp valid longest, putting the object down in between.
+      std::optional<Interval> next = takeover(current, true);
+      if (!next) next = takeover(current, false);
+      if (!next) {
         const Pose2& p = poses_[current.to];
         return fail(
             "no grasp of " + name() + " takes over from " +
@@ -228,8 +253,8 @@ class TransferPlanner::Builder {
             std::to_string(p.y) +
             "): the path crosses from one arm's reach to another's where they do not overlap");
       }
-      intervals_.back().to = at;
-      intervals_.push_back({next, at, nextEnd});
+      intervals_.back().to = next->from;
+      intervals_.push_back(*next);
     }
     for (const auto& interval : intervals_) out_.transfer.grasps.push_back(grasps_[interval.grasp]);
     return true;
@@ -261,9 +286,10 @@ class TransferPlanner::Builder {
     return true;
   }
 
-  void event(EventType type, std::vector<int> from, const Grasp* taking) {
+  void event(EventType type, std::vector<int> from, const Grasp* taking, bool endsMotion = false) {
     GraspEvent e;
     e.type = type;
+    e.endsMotion = endsMotion;
     e.object = object_;
     e.fromArms = std::move(from);
     if (taking) {
@@ -323,35 +349,67 @@ class TransferPlanner::Builder {
       if (!carry(interval)) return false;
       const Grasp& held = grasps_[interval.grasp];
       if (k + 1 == intervals_.size()) {
-        event(EventType::Release, armsOf(held.holds), nullptr);
+        event(EventType::Release, armsOf(held.holds), nullptr, true);
         for (int arm : sortedArms(held.holds))
           if (!transit(arm, rest_[arm])) return false;
         break;
       }
-      // Switch: the object is put down in place; the releasing arms move clear, then the new
-      // arms come to the new grasp. Holds common to both grasps stay.
       const Interval& nextInterval = intervals_[k + 1];
-      const Grasp& next = grasps_[nextInterval.grasp];
-      std::vector<ArmHold> releasing, taking;
-      for (const auto& h : held.holds)
-        if (std::find(next.holds.begin(), next.holds.end(), h) == next.holds.end())
-          releasing.push_back(h);
-      for (const auto& h : next.holds)
-        if (std::find(held.holds.begin(), held.holds.end(), h) == held.holds.end())
-          taking.push_back(h);
-      event(EventType::Release, armsOf(releasing), nullptr);
-      for (int arm : sortedArms(releasing))
-        if (!transit(arm, rest_[arm])) return false;
-      const auto& configs = *configsAt(nextInterval.grasp, nextInterval.from);
-      for (const auto& h : taking)
-        if (!transit(h.arm, configs[holdIndex(next, h.arm)])) return false;
-      const EventType type = switchType(held, next);
-      Grasp taken{taking};
-      event(type, armsOf(releasing), &taken);
-      if (type == EventType::Handoff) ++out_.transfer.handoffs;
-      if (type == EventType::Swap) ++out_.transfer.swaps;
-      if (type == EventType::Regrasp) ++out_.transfer.regrasps;
+      if (nextInterval.inAir && handOverInAir(held, nextInterval)) continue;
+      if (!putDownAndSwitch(held, nextInterval)) return false;
     }
+    return true;
+  }
+
+  /// The paper's handoff: the receiver comes to its grasp point while the giver holds the object
+  /// still, both hold it at that instant (the handoff event), then the giver goes back to rest.
+  /// Planned with the other arm where it is; false (and nothing added) when a transit fails.
+  bool handOverInAir(const Grasp& held, const Interval& next) {
+    const std::size_t itemCount = items().size();
+    const auto current = current_;
+    const int queries = out_.armQueries;
+    const ArmHold& giver = held.holds.front();
+    const Grasp& taking = grasps_[next.grasp];
+    const int receiver = taking.holds.front().arm;
+    if (transit(receiver, configsAt(next.grasp, next.from)->front())) {
+      event(EventType::Handoff, {giver.arm}, &taking, true);
+      if (transit(giver.arm, rest_[giver.arm])) {
+        ++out_.transfer.handoffs;
+        return true;
+      }
+    }
+    items().resize(itemCount);
+    current_ = current;
+    out_.armQueries = queries;
+    out_.failure.clear();
+    return false;
+  }
+
+  /// A switch with the object put down in place: the releasing arms move clear (to rest), then
+  /// the new arms come to the new grasp. Holds common to both grasps stay.
+  bool putDownAndSwitch(const Grasp& held, const Interval& nextInterval) {
+    const Grasp& next = grasps_[nextInterval.grasp];
+    std::vector<ArmHold> releasing, taking;
+    for (const auto& h : held.holds)
+      if (std::find(next.holds.begin(), next.holds.end(), h) == next.holds.end())
+        releasing.push_back(h);
+    for (const auto& h : next.holds)
+      if (std::find(held.holds.begin(), held.holds.end(), h) == held.holds.end())
+        taking.push_back(h);
+    event(EventType::Release, armsOf(releasing), nullptr, true);
+    for (int arm : sortedArms(releasing))
+      if (!transit(arm, rest_[arm])) return false;
+    const auto& configs = *configsAt(nextInterval.grasp, nextInterval.from);
+    for (const auto& h : taking)
+      if (!transit(h.arm, configs[holdIndex(next, h.arm)])) return false;
+    const EventType type = switchType(held, next);
+    Grasp taken{taking};
+    // After a put-down the releasing arms have let go already: a handoff's event names only the
+    // arms taking hold (a swap or regrasp names its arms both ways).
+    event(type, type == EventType::Handoff ? std::vector<int>{} : armsOf(releasing), &taken);
+    if (type == EventType::Handoff) ++out_.transfer.handoffs;
+    if (type == EventType::Swap) ++out_.transfer.swaps;
+    if (type == EventType::Regrasp) ++out_.transfer.regrasps;
     return true;
   }
 

@@ -2,6 +2,9 @@
 // validator.
 #include "mamp/sequencing/motion_parallelizer.h"
 
+#include <algorithm>
+#include <tuple>
+
 #include <gtest/gtest.h>
 
 #include "mamp/core/scene_loader.h"
@@ -22,7 +25,8 @@ PlannedRun planScene(const std::string& file, const std::string& parallelizer = 
   PipelineConfig config;
   config.parallelize = parallelize;
   config.parallelizer = parallelizer;
-  const Scene scene = loadScene(test::sourcePath("scenes/" + file));
+  const std::string path = file.find('/') == std::string::npos ? "scenes/" + file : file;
+  const Scene scene = loadScene(test::sourcePath(path));
   PlannedRun run;
   run.geometry = std::make_shared<const SceneGeometry>(
       scene, planners::resolvedClearance(config.planning, scene.workspace));
@@ -135,6 +139,129 @@ TEST(MotionParallelizer, NoParallelizationKeepsTheSequentialPlan) {
   ASSERT_NO_FATAL_FAILURE(expectValid(run));
   EXPECT_FALSE(run.result.parallelization.has_value());
   EXPECT_DOUBLE_EQ(run.result.makespan, run.result.sequentialMakespan);
+}
+
+// Issue 11: eight boxes relayed from ARM_1 to ARM_2 into a dead end. The backward overlap let
+// ARM_1 take its next box before its handoff of the previous one was over, and the plan failed its
+// own validation (mamp plan exited 4 at 357aa08 with backward and best, on both variants).
+class RelayIntoADeadEnd : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+
+TEST_P(RelayIntoADeadEnd, GivesAValidParallelPlan) {
+  const auto& [scene, strategy] = GetParam();
+  const PlannedRun run = planScene(scene, strategy);
+  ASSERT_NO_FATAL_FAILURE(expectValid(run));
+  ASSERT_EQ(run.result.sequence.size(), 8u);
+  const auto& report = *run.result.parallelization;
+  EXPECT_LT(run.result.makespan, 0.75 * run.result.sequentialMakespan) << report.strategy;
+  // The validated plan is the one offered: nothing had to be thrown away whole.
+  EXPECT_EQ(report.candidatesDiscarded, 0);
+  EXPECT_TRUE(run.result.validation.valid());
+  int handoffs = 0;
+  for (const auto& t : run.result.transfers) handoffs += t.handoffs;
+  EXPECT_GE(handoffs, 6);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Strategies, RelayIntoADeadEnd,
+    ::testing::Combine(::testing::Values("relay_dead_end.yaml",
+                                         "tests/data/scenes/relay_dead_end_one_grasp.yaml"),
+                       ::testing::Values("backward", "forward", "best")),
+    [](const auto& info) {
+      const std::string scene = std::get<0>(info.param);
+      return std::string(scene.find("one_grasp") != std::string::npos ? "OneGrasp" : "TwoGrasps") +
+             "_" + std::get<1>(info.param);
+    });
+
+/// The arms holding `object` in a frame.
+std::vector<int> holders(const PlanFrame& frame, int object) {
+  std::vector<int> out;
+  for (std::size_t a = 0; a < frame.holding.size(); ++a)
+    if (frame.holding[a] && frame.holding[a]->object == object) out.push_back(static_cast<int>(a));
+  return out;
+}
+
+TEST(Handoff, TheReceiverComesWhileTheGiverHoldsAndBothHoldAtTheHandoff) {
+  const PlannedRun run = planScene("relay_dead_end.yaml");
+  ASSERT_NO_FATAL_FAILURE(expectValid(run));
+  const Plan& plan = *run.result.plan;
+  const Scene& scene = run.geometry->scene();
+  int inAir = 0;
+  for (const auto& e : plan.events) {
+    if (e.type != EventType::Handoff) continue;
+    // One event: ARM_1 gives, ARM_2 takes; no release of the object by ARM_1 before it.
+    ASSERT_EQ(e.fromArms, std::vector<int>{0});
+    ASSERT_EQ(e.toArms, std::vector<int>{1});
+    for (const auto& r : plan.events)
+      if (r.object == e.object && r.type == EventType::Release)
+        EXPECT_NE(r.fromArms, std::vector<int>{0}) << scene.objects[e.object].name;
+    // At the handoff's frame both arms hold the box; before it ARM_1 alone, after it ARM_2 alone.
+    std::size_t k = 0;
+    while (k < plan.frames.size() && plan.frames[k].t < e.t - 1e-9) ++k;
+    ASSERT_LT(k + 1, plan.frames.size());
+    ASSERT_NEAR(plan.frames[k].t, e.t, 1e-9);
+    EXPECT_EQ(holders(plan.frames[k], e.object), (std::vector<int>{0, 1}));
+    EXPECT_EQ(holders(plan.frames[k - 1], e.object), std::vector<int>{0});
+    EXPECT_EQ(holders(plan.frames[k + 1], e.object), std::vector<int>{1});
+    // ARM_2 was on its way while ARM_1 still held the box.
+    bool approachedWhileHeld = false;
+    for (std::size_t j = 1; j < k; ++j)
+      approachedWhileHeld |= holders(plan.frames[j], e.object) == std::vector<int>{0} &&
+                             plan.frames[j].arms[1] != plan.frames[j - 1].arms[1];
+    EXPECT_TRUE(approachedWhileHeld) << scene.objects[e.object].name;
+    ++inAir;
+  }
+  EXPECT_GE(inAir, 6);
+}
+
+/// The sequential schedule of a scene, as the pipeline hands it to the parallelizer.
+Schedule sequentialSchedule(const PlannedRun& run) {
+  Schedule schedule(run.geometry->scene());
+  for (const auto& t : run.result.transfers) schedule.appendSequentially(t);
+  return schedule;
+}
+
+TEST(Handoff, EndsOnlyWhenTheReceiverHolds) {
+  const PlannedRun run = planScene("relay_dead_end.yaml", "best", /*parallelize=*/false);
+  ASSERT_NO_FATAL_FAILURE(expectValid(run));
+  const Schedule sequential = sequentialSchedule(run);
+  ASSERT_TRUE(MotionParallelizer::respectsOrder(sequential));
+  // The first handoff: it rides on the end of ARM_2's approach; then ARM_1 goes back, then ARM_2
+  // carries the box on.
+  const auto& events = sequential.events();
+  const auto handoff = std::find_if(events.begin(), events.end(), [](const ScheduledEvent& e) {
+    return e.event.type == EventType::Handoff;
+  });
+  ASSERT_NE(handoff, events.end());
+  ASSERT_TRUE(handoff->atEnd);
+  const auto& motions = sequential.motions();
+  std::size_t approach = 0;
+  while (motions[approach].id != handoff->motionId) ++approach;
+  ASSERT_LT(approach + 2, motions.size());
+  const double t = sequential.eventTime(*handoff);
+  ASSERT_EQ(motions[approach + 1].motion.arms, std::vector<int>{0});  // ARM_1 goes back
+  ASSERT_EQ(motions[approach + 2].motion.kind, Motion::Kind::Carry);  // ARM_2 carries on
+
+  // ARM_1 leaving before ARM_2 holds the box: the giver would still be holding it.
+  Schedule early = sequential;
+  early.motions()[approach + 1].start = t - 0.5;
+  EXPECT_FALSE(MotionParallelizer::respectsOrder(early));
+  // ARM_2 arriving before ARM_1's carry has brought the box: no.
+  Schedule arrivesFirst = sequential;
+  arrivesFirst.motions()[approach].start -=
+      0.5 * motions[approach - 1].motion.duration() + motions[approach].motion.duration();
+  EXPECT_FALSE(MotionParallelizer::respectsOrder(arrivesFirst));
+  // ARM_2 carrying off at the very instant of the handoff: the frame at the handoff would see the
+  // box move while its holders change.
+  Schedule atOnce = sequential;
+  for (std::size_t i = approach + 2; i < atOnce.motions().size(); ++i)
+    atOnce.motions()[i].start -= motions[approach + 2].start - t;
+  EXPECT_FALSE(MotionParallelizer::respectsOrder(atOnce));
+  // A moment later is fine as far as order goes (ARM_1 going back meanwhile).
+  Schedule later = atOnce;
+  for (std::size_t i = approach + 2; i < later.motions().size(); ++i)
+    later.motions()[i].start += 1e-3;
+  later.motions()[approach + 1].start = t;
+  EXPECT_TRUE(MotionParallelizer::respectsOrder(later));
 }
 
 }  // namespace

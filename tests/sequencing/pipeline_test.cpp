@@ -90,6 +90,22 @@ bool hasEvent(const Scene& scene, const Plan& plan, EventType type, const std::s
   return false;
 }
 
+/// The arms (from, to) of each event of that type and object, by name.
+std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> eventsOf(
+    const Scene& scene, const Plan& plan, EventType type, const std::string& object) {
+  std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> out;
+  for (const auto& e : plan.events) {
+    if (e.type != type || scene.objects[e.object].name != object) continue;
+    out.emplace_back();
+    for (int a : e.fromArms) out.back().first.push_back(scene.arms[a].name);
+    for (int a : e.toArms) out.back().second.push_back(scene.arms[a].name);
+  }
+  return out;
+}
+
+using Arms = std::vector<std::string>;
+using ArmsFromTo = std::pair<Arms, Arms>;
+
 class Koga1992 : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { pf_ = new Planned(plan("koga1992.yaml", configFor("pf"))); }
@@ -132,7 +148,11 @@ TEST_F(Koga1992, HandsObj3FromArm1ToArm2AndSwapsObj2) {
   ASSERT_TRUE(pf_->result.plan.has_value());
   const Scene& scene = pf_->geometry->scene();
   const Plan& plan = *pf_->result.plan;
-  EXPECT_TRUE(hasEvent(scene, plan, EventType::Handoff, "OBJ_3", {"ARM_1"}, {"ARM_2"}));
+  // OBJ_3 has a single grasp point, so two arms cannot hold it at once: ARM_1 puts it down and
+  // ARM_2 takes it, one handoff event.
+  EXPECT_EQ(eventsOf(scene, plan, EventType::Handoff, "OBJ_3"),
+            (std::vector<ArmsFromTo>{{{}, {"ARM_2"}}}));
+  EXPECT_TRUE(hasEvent(scene, plan, EventType::Release, "OBJ_3", {"ARM_1"}, {}));
   EXPECT_TRUE(
       hasEvent(scene, plan, EventType::Swap, "OBJ_2", {"ARM_1", "ARM_2"}, {"ARM_1", "ARM_2"}));
   // OBJ_1 is carried by ARM_2 alone, start to goal.
@@ -184,15 +204,16 @@ TEST_P(BundledScene, PlansAndValidates) {
   ASSERT_TRUE(p.result.parallelization.has_value());  // expectValidPlan bounds the joint speed
   const Scene& scene = p.geometry->scene();
   const Plan& result = *p.result.plan;
-  if (GetParam().scene == "handoff.yaml") {
-    EXPECT_TRUE(hasEvent(scene, result, EventType::Handoff, "BLOCK", {"ARM_1"}, {"ARM_2"}));
+  if (GetParam().scene == "handoff.yaml") {  // one grasp point: put down by ARM_1, taken by ARM_2
+    EXPECT_EQ(eventsOf(scene, result, EventType::Handoff, "BLOCK"),
+              (std::vector<ArmsFromTo>{{{}, {"ARM_2"}}}));
   }
   if (GetParam().scene == "two_arm_carry.yaml") {
     EXPECT_TRUE(hasEvent(scene, result, EventType::Grasp, "BEAM", {}, {"ARM_1", "ARM_2"}));
   }
   if (GetParam().scene == "three_arm_relay.yaml") {
-    EXPECT_TRUE(hasEvent(scene, result, EventType::Handoff, "BLOCK", {"ARM_1"}, {"ARM_2"}));
-    EXPECT_TRUE(hasEvent(scene, result, EventType::Handoff, "BLOCK", {"ARM_2"}, {"ARM_3"}));
+    EXPECT_EQ(eventsOf(scene, result, EventType::Handoff, "BLOCK"),
+              (std::vector<ArmsFromTo>{{{}, {"ARM_2"}}, {{}, {"ARM_3"}}}));
   }
   if (GetParam().scene == "forced_order.yaml") {  // the deeper goal first, though listed second
     EXPECT_EQ(p.result.sequence, indices(scene, {"SECOND", "FIRST"}));

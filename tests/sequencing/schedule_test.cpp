@@ -98,6 +98,7 @@ TEST(CarryTiming, TheScheduleFramesOfAScheduledCarryKeepTheSpeedAndValidate) {
   grasp.holdsTaken = {{0, HeldGrasp{0, 0}}};
   GraspEvent release;
   release.type = EventType::Release;
+  release.endsMotion = true;
   release.object = 0;
   release.fromArms = {0};
   transfer.items = {{approach, std::nullopt},

@@ -55,7 +55,8 @@ void HoldChecks::checkFrame(int k) {
     if (list.empty()) continue;
     std::vector<std::string> bodies = {object.name};
     for (const int arm : list) bodies.push_back(c_.armName(arm));
-    if (static_cast<int>(list.size()) > object.armsRequired)
+    if (static_cast<int>(list.size()) > object.armsRequired &&
+        !handoffHolds(f.t, static_cast<int>(o), list))
       c_.log.add(ViolationKind::HoldConflict, f.t, where, bodies, [&] {
         return std::to_string(list.size()) + " arms hold it at frame " + std::to_string(k) +
                ", but it takes " + std::to_string(object.armsRequired);
@@ -109,6 +110,14 @@ void HoldChecks::checkMotionHeld(int k) {
                    ? "the object moves " + where.text() + " while no arm holds it"
                    : "the object moves " + where.text() + " while what holds it changes";
       });
+    } else if (static_cast<int>(before.size()) > obj.armsRequired) {
+      std::vector<std::string> bodies = {obj.name};
+      for (const auto& [arm, grasp] : before) bodies.push_back(c_.armName(arm));
+      c_.log.add(ViolationKind::HoldConflict, f0.t, where, bodies, [&] {
+        return "the object moves " + where.text() + " held by " + std::to_string(before.size()) +
+               " arms, but it takes " + std::to_string(obj.armsRequired) +
+               " (more hold it only at a handoff, and it stays still)";
+      });
     } else if (static_cast<int>(before.size()) < obj.armsRequired) {
       std::vector<std::string> bodies = {obj.name};
       for (const auto& [arm, grasp] : before) bodies.push_back(c_.armName(arm));
@@ -125,6 +134,20 @@ void HoldChecks::checkFirstHolds() {
   const PlanFrame& first = c_.plan.frames.front();
   for (std::size_t a = 0; a < c_.scene.arms.size(); ++a)
     checkHoldChange(static_cast<int>(a), std::nullopt, first.holding[a], -1, first.t, first.t);
+}
+
+bool HoldChecks::handoffHolds(double t, int object, const std::vector<int>& holders) const {
+  const auto& events = c_.plan.events;
+  auto it = std::lower_bound(c_.sortedEvents.begin(), c_.sortedEvents.end(), t - c_.timeTolerance,
+                             [&](int e, double time) { return events[e].t < time; });
+  for (; it != c_.sortedEvents.end() && events[*it].t <= t + c_.timeTolerance; ++it) {
+    const PlanEvent& e = events[*it];
+    if (e.type != EventType::Handoff || e.object != object) continue;
+    if (std::all_of(holders.begin(), holders.end(),
+                    [&](int arm) { return contains(e.fromArms, arm) || contains(e.toArms, arm); }))
+      return true;
+  }
+  return false;
 }
 
 bool HoldChecks::hasEvent(double ta, double tb, int object, int arm, bool lettingGo) const {

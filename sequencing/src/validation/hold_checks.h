@@ -1,7 +1,8 @@
 // The checks of what the arms hold. At each frame: a holding arm's wrist is on its grasp point,
-// the object does not turn in the grip, no object has more holders than it takes nor two arms on
-// one grasp point. Between consecutive frames: an object moves only held, throughout, by as many
-// arms as it takes, and every change of what an arm holds comes with an event naming the arm.
+// the object does not turn in the grip, no object has more holders than it takes (but at the
+// instant of a handoff, when giver and receiver both hold it) nor two arms on one grasp point.
+// Between consecutive frames: an object moves only held, throughout, by as many arms as it takes,
+// and every change of what an arm holds comes with an event naming the arm.
 #pragma once
 
 #include <optional>
@@ -27,6 +28,9 @@ class HoldChecks {
  private:
   void checkHoldChange(int arm, const std::optional<HeldGrasp>& before,
                        const std::optional<HeldGrasp>& after, int k, double ta, double tb);
+  /// True when a handoff event of `object` at time t names every one of `holders`: the instant
+  /// at which giver and receiver both hold it.
+  bool handoffHolds(double t, int object, const std::vector<int>& holders) const;
   bool hasEvent(double ta, double tb, int object, int arm, bool lettingGo) const;
   /// The (arm, grasp) pairs holding `object` in frame k, in arm order.
   std::vector<std::pair<int, int>> holdersOf(int k, int object) const;

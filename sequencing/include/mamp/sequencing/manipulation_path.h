@@ -33,9 +33,13 @@ struct Motion {
 struct GraspEvent {
   EventType type = EventType::Grasp;
   int object = -1;
-  std::vector<int> fromArms;
-  std::vector<int> toArms;
+  std::vector<int> fromArms;                          // arms letting go at this event
+  std::vector<int> toArms;                            // arms taking hold at this event
   std::vector<std::pair<int, HeldGrasp>> holdsTaken;  // arm -> grasp point taken at this event
+  /// The event happens as the motion before it ends (a release at the end of its carry; a
+  /// handoff in the air as the receiver's approach reaches the grasp), rather than as the carry
+  /// after it starts (a grasp; a swap, regrasp or handoff after the object was put down).
+  bool endsMotion = false;
 };
 
 /// One item of the manipulation path: a motion, or an event (which takes no time).

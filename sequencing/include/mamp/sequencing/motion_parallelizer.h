@@ -8,9 +8,19 @@
 //    discretised tau1 finds the earliest start of tau2 during tau1 at which the moving arms and
 //    the objects they carry never collide (arm-arm, carried object vs carried object, and carried
 //    objects vs the objects resting where the sequence assumed, placed or not yet moved).
-// Every candidate is simulated densely (no point moving more than the collision step between
-// checked states, with the clearance of SceneGeometry), so the result is collision-free between
-// states too, not only at the discretised configurations; the pipeline then validates it.
+// Beyond the paper, a second strategy (forward) places each path as early as its arms and objects
+// allow among the paths already placed.
+//
+// Order: an arm does one thing at a time (its motions keep their order, and it does not move but
+// in a carry while it holds an object), and each object's carries and events keep their order, so
+// a handoff ends only when the receiver holds the object.
+//
+// Validity: each probe is simulated densely with the planner's clearance (fast, FCL); the step a
+// search settles on then goes through the validator's checks (validateFrames) on the stretch of
+// the plan it changes, and a step they reject is discarded, counted, and the search goes on to
+// later starts (the sequential one is the parent, valid). Every candidate schedule a strategy
+// yields (and the one with only the returns dropped, and the sequential one) is then validated
+// whole, shortest first; the first valid one is the result.
 #pragma once
 
 #include <optional>
@@ -19,6 +29,7 @@
 
 #include "mamp/core/scene_geometry.h"
 #include "mamp/sequencing/pipeline_config.h"
+#include "mamp/sequencing/plan_validator.h"
 #include "mamp/sequencing/schedule.h"
 
 namespace mamp::sequencing {
@@ -30,33 +41,58 @@ struct OverlapRecord {
   double overlap = 0.0;        // seconds the second now runs alongside the first
 };
 
+/// A whole schedule offered as the result, and the validator's verdict on it.
+struct CandidateRecord {
+  std::string strategy;  // backward | forward | returns dropped | sequential
+  double makespan = 0.0;
+  bool validated = false;  // validated whole (candidates after the first valid one are not)
+  bool valid = false;
+  std::string firstViolation;  // when validated and not valid
+};
+
 struct ParallelizationReport {
   double sequentialMakespan = 0.0;
   double parallelMakespan = 0.0;
-  int mergedReturns = 0;  // returns to rest dropped between consecutive paths of one arm
-  int waits = 0;          // arms waiting where they are instead of returning to rest
-  int simulations = 0;    // candidate schedules simulated
-  std::string strategy;   // which overlap strategy gave the schedule: backward or forward
+  int mergedReturns = 0;        // returns to rest dropped between consecutive paths of one arm
+  int waits = 0;                // arms waiting where they are instead of returning to rest
+  int simulations = 0;          // probes simulated (dense collision checks)
+  int stepsChecked = 0;         // steps checked by the validator on the stretch they change
+  int stepsDiscarded = 0;       // steps the validator rejected
+  std::string firstDiscarded;   // the first violation of the first step rejected
+  int candidatesDiscarded = 0;  // whole candidate schedules the validator rejected
+  std::string strategy;         // the candidate chosen
   std::vector<OverlapRecord> overlaps;
+  std::vector<CandidateRecord> candidates;  // shortest first
 
   double ratio() const {
     return sequentialMakespan > 0.0 ? parallelMakespan / sequentialMakespan : 1.0;
   }
 };
 
+/// The schedule chosen, its plan and the validator's report on it.
+struct ParallelizedPlan {
+  Schedule schedule;
+  Plan plan;
+  ValidationReport validation;
+};
+
 class MotionParallelizer {
  public:
   MotionParallelizer(SceneGeometryPtr geometry, PipelineConfig config);
 
-  /// The parallel schedule made from a sequential one (as Schedule::appendSequentially builds).
-  Schedule parallelize(Schedule schedule, ParallelizationReport& report) const;
+  /// The shortest valid plan made from a sequential schedule (as Schedule::appendSequentially
+  /// builds), or the sequential plan itself when no faster one validates. `sequence` is the
+  /// plan's manipulation sequence.
+  ParallelizedPlan parallelize(Schedule schedule, const std::vector<int>& sequence,
+                               ParallelizationReport& report) const;
 
   /// True when nothing collides while the schedule runs from `from` to `to` (arms with arms,
   /// moving objects with objects), sampled so densely that nothing moves more than the collision
   /// step between checked states.
   bool collisionFree(const Schedule& schedule, double from, double to) const;
 
-  /// True when no arm is in two motions at once and every object's carries keep their order.
+  /// True when no arm does two things at once (its motions keep their order, and it moves only in
+  /// a carry while it holds an object) and every object's carries and events keep their order.
   static bool respectsOrder(const Schedule& schedule);
 
  private:
@@ -72,12 +108,17 @@ class MotionParallelizer {
   /// Beyond the paper, from the beginning: each path starts as early as its arms and objects
   /// allow (not before the path before it starts) among the paths already placed.
   void overlapForward(Schedule& schedule, ParallelizationReport& report) const;
+  /// The validator's checks on the frames of [from, to] of a candidate step; a rejection is
+  /// counted in the report.
+  bool stretchValid(const Schedule& candidate, double from, double to,
+                    ParallelizationReport& report) const;
   std::vector<Task> tasks(const Schedule& schedule) const;
   std::string describe(const Schedule& schedule, const Task& task) const;
 
   SceneGeometryPtr geometry_;
   PipelineConfig config_;
   double step_;
+  double maxStep_;
 };
 
 }  // namespace mamp::sequencing

@@ -14,6 +14,7 @@
 #include "mamp/sequencing/motion_parallelizer.h"
 #include "mamp/sequencing/pipeline_config.h"
 #include "mamp/sequencing/plan.h"
+#include "mamp/sequencing/plan_validator.h"
 #include "mamp/sequencing/schedule.h"
 #include "mamp/sequencing/transfer_planner.h"
 
@@ -21,10 +22,11 @@ namespace mamp::sequencing {
 
 struct StageTimes {
   double preliminaryChecks = 0.0;
-  double sequencing = 0.0;   // object-only queries
-  double armPlanning = 0.0;  // graspable object paths, grasp choice, transit paths
-  double parallelization = 0.0;
-  double frames = 0.0;
+  double sequencing = 0.0;       // object-only queries
+  double armPlanning = 0.0;      // graspable object paths, grasp choice, transit paths
+  double parallelization = 0.0;  // including sampling and validating its candidates
+  double frames = 0.0;           // without parallelization: sampling the plan
+  double validation = 0.0;       // without parallelization: validating the plan
   double total = 0.0;
 };
 
@@ -36,6 +38,7 @@ struct PipelineResult {
   std::vector<int> sequence;
   std::vector<ObjectTransfer> transfers;  // in sequence order
   std::optional<Plan> plan;
+  ValidationReport validation;  // of `plan`, by validatePlan
   SequencingStats sequencing;
   std::vector<Rejection> rejections;
   StageTimes times;

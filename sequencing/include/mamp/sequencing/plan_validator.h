@@ -86,4 +86,13 @@ struct ValidationReport {
 ValidationReport validatePlan(const Scene& scene, const Plan& plan,
                               const ValidationOptions& options = {});
 
+/// The checks of validatePlan that look at frames and at the intervals between consecutive frames
+/// only, for a stretch of a plan (`stretch.frames` a run of consecutive frames, its events and
+/// bounds those of the whole plan): not the sequence, not the timing from 0 to the makespan, not
+/// the first and last states. For checking a change to a valid plan that touches only these
+/// frames. (The grip angle of a hold that began before the stretch is measured from its first
+/// frame.)
+ValidationReport validateFrames(const Scene& scene, const Plan& stretch,
+                                const ValidationOptions& options = {});
+
 }  // namespace mamp::sequencing

@@ -19,8 +19,9 @@ struct ScheduledMotion {
   double end() const { return start + motion.duration(); }
 };
 
-/// A grasp event rides on a motion: grasps and switches at the start of the carry they begin,
-/// releases at the end of the carry they end, so moving a motion in time moves its events too.
+/// A grasp event rides on a motion: at the end of the motion before it (releases; handoffs in the
+/// air, as the receiver arrives) or at the start of the carry after it (grasps, and switches after
+/// a put-down), so moving a motion in time moves its events too.
 struct ScheduledEvent {
   GraspEvent event;
   int motionId = -1;
@@ -97,6 +98,20 @@ class ScheduleTimeline {
 /// than `maxStep` between two consecutive frames (bisecting where needed); frames fall on every
 /// motion waypoint and every event.
 std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep);
+
+/// The frames sampleFrames gives for the stretch [a, b] of the schedule, a the last frame break
+/// at or before `from` and b the first at or after `to`: the same frames, bit for bit, as the
+/// whole sampling has there.
+std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep,
+                                    double from, double to);
+
+/// The times every frame sampling includes: 0, the makespan, every motion waypoint and every
+/// event, sorted, closer ones than 1e-9 s merged.
+std::vector<double> frameBreaks(const Schedule& schedule);
+
+/// The plan of a schedule: its frames (sampleFrames), events, makespan and bounds.
+Plan planOf(const Scene& scene, const Schedule& schedule, const std::vector<int>& sequence,
+            double maxStep, double maxJointSpeed);
 
 /// Largest displacement of any arm-link or object point between two world states.
 double largestDisplacement(const Scene& scene, const WorldState& a, const WorldState& b);
