@@ -49,6 +49,7 @@ add_executable(mamp
   cli/bench_command.cpp
   cli/check_command.cpp
   cli/commands.cpp
+  cli/generate_command.cpp
   cli/import_omplapp_command.cpp
   cli/option_checks.cpp
   cli/output_checks.cpp

@@ -16,6 +16,7 @@ add_library(mamp_core
   src/occupancy_bitmap.cpp
   src/output_file.cpp
   src/scene.cpp
+  src/scene_generator.cpp
   src/scene_geometry.cpp
   src/scene_loader.cpp
   src/scene_writer.cpp

@@ -11,6 +11,7 @@ std::unique_ptr<Command> makePlanCommand();
 std::unique_ptr<Command> makeBenchCommand();
 std::unique_ptr<Command> makeImportOmplAppCommand();
 std::unique_ptr<Command> makeViewCommand();
+std::unique_ptr<Command> makeGenerateCommand();
 
 std::vector<std::unique_ptr<Command>> makeCommands() {
   std::vector<std::unique_ptr<Command>> commands;
@@ -23,6 +24,7 @@ std::vector<std::unique_ptr<Command>> makeCommands() {
   commands.push_back(makeValidateCommand());
   commands.push_back(makeImportOmplAppCommand());
   commands.push_back(makeViewCommand());
+  commands.push_back(makeGenerateCommand());
   return commands;
 }
 
