@@ -22,6 +22,8 @@ mamp_add_test_suite(mamp_app_tests app mamp_import mamp_viewer PkgConfig::HTTPLI
 mamp_add_test_suite(mamp_planners_tests planners mamp_planners mamp_core)
 mamp_add_test_suite(mamp_sequencing_tests sequencing mamp_sequencing mamp_planners mamp_core)
 mamp_add_test_suite(mamp_bench_tests bench mamp_bench mamp_sequencing mamp_planners mamp_core)
+# Generated scenes through the whole planner (scripts/soak.sh runs more of them).
+mamp_add_test_suite(mamp_property_tests property mamp_sequencing mamp_planners mamp_core)
 
 # The tree stays formatted (.clang-format): a test fails on any file clang-format would change.
 find_program(MAMP_CLANG_FORMAT NAMES clang-format)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <map>
 
@@ -44,6 +45,16 @@ std::size_t earliest(std::size_t low, std::size_t high, Works works) {
       low = mid + 1;
   }
   return high;
+}
+
+std::vector<double> startsOf(const Schedule& schedule) {
+  std::vector<double> starts;
+  for (const auto& m : schedule.motions()) starts.push_back(m.start);
+  return starts;
+}
+
+void restoreStarts(Schedule& schedule, const std::vector<double>& starts) {
+  for (std::size_t i = 0; i < starts.size(); ++i) schedule.motions()[i].start = starts[i];
 }
 
 }  // namespace
@@ -261,30 +272,27 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
       if (m.start + tau > from && m.start + tau < to) times.push_back(m.start + tau);
   std::sort(times.begin(), times.end());
 
-  // Depth-first bisection of each interval until nothing moves more than one step.
-  struct Span {
-    double ta, tb;
-    WorldState a, b;
-    int depth;
-  };
-  WorldState previous = timeline.stateAt(times.front());
+  // Depth-first bisection of each interval until nothing moves more than one step. States are
+  // poses only (no holds), filled in place.
+  std::vector<WorldState> scratch(41);
+  const std::function<bool(double, const WorldState&, double, const WorldState&, int)> bisect =
+      [&](double ta, const WorldState& a, double tb, const WorldState& b, int depth) {
+        if (depth > 40 || largestDisplacement(scene, a, b) <= step_) return true;
+        const double tm = 0.5 * (ta + tb);
+        WorldState& mid = scratch[depth];
+        timeline.posesAt(tm, mid);
+        if (!clear(tm, mid)) return false;
+        return bisect(ta, a, tm, mid, depth + 1) && bisect(tm, mid, tb, b, depth + 1);
+      };
+  WorldState previous, next;
+  timeline.posesAt(times.front(), previous);
   if (!clear(times.front(), previous)) return false;
   for (std::size_t i = 1; i < times.size(); ++i) {
     if (times[i] - times[i - 1] < kTimeSlack) continue;
-    WorldState next = timeline.stateAt(times[i]);
+    timeline.posesAt(times[i], next);
     if (!clear(times[i], next)) return false;
-    std::vector<Span> stack{{times[i - 1], times[i], previous, next, 0}};
-    while (!stack.empty()) {
-      Span span = std::move(stack.back());
-      stack.pop_back();
-      if (span.depth > 40 || largestDisplacement(scene, span.a, span.b) <= step_) continue;
-      const double tm = 0.5 * (span.ta + span.tb);
-      WorldState mid = timeline.stateAt(tm);
-      if (!clear(tm, mid)) return false;
-      stack.push_back({tm, span.tb, mid, span.b, span.depth + 1});
-      stack.push_back({span.ta, tm, span.a, std::move(mid), span.depth + 1});
-    }
-    previous = std::move(next);
+    if (!bisect(times[i - 1], previous, times[i], next, 0)) return false;
+    std::swap(previous, next);
   }
   return true;
 }
@@ -423,25 +431,32 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
     while (offsets.size() > 1 && offsets.back() > current + 1e-9) offsets.pop_back();
 
     // The second path and everything after it move rigidly; find the earliest start that works.
-    const auto shifted = [&](double offset) {
-      Schedule candidate = schedule;
-      for (std::size_t i = second.begin; i < candidate.motions().size(); ++i)
-        candidate.motions()[i].start += offset - current;
-      return candidate;
+    // Probes move the starts in place and put them back exactly (no copy of the motions).
+    const std::vector<double> original = startsOf(schedule);
+    const auto shift = [&](double offset) {
+      for (std::size_t i = second.begin; i < schedule.motions().size(); ++i)
+        schedule.motions()[i].start = original[i] + (offset - current);
     };
     const auto works = [&](std::size_t i) {
       ++report.simulations;
-      const Schedule candidate = shifted(offsets[i]);
-      return respectsOrder(candidate) && collisionFree(candidate, firstStart, firstEnd);
+      shift(offsets[i]);
+      const bool ok = respectsOrder(schedule) && collisionFree(schedule, firstStart, firstEnd);
+      restoreStarts(schedule, original);
+      return ok;
+    };
+    const auto valid = [&](std::size_t i) {
+      shift(offsets[i]);
+      const bool ok = stretchValid(schedule, firstStart, firstEnd, report);
+      restoreStarts(schedule, original);
+      return ok;
     };
     // The earliest start the simulation accepts; if the validator rejects it, the earliest
     // after it, and so on up to the current start (the parent schedule, valid).
     const std::size_t last = offsets.size() - 1;
     std::size_t pick = earliest(0, last, works);
-    while (pick < last && !stretchValid(shifted(offsets[pick]), firstStart, firstEnd, report))
-      pick = earliest(pick + 1, last, works);
+    while (pick < last && !valid(pick)) pick = earliest(pick + 1, last, works);
     const double offset = offsets[pick];
-    if (offset < current - 1e-9) schedule = shifted(offset);
+    if (offset < current - 1e-9) shift(offset);
     report.overlaps.push_back({describe(schedule, first), describe(schedule, second),
                                firstEnd - firstStart,
                                std::max(0.0, (firstEnd - firstStart) - offset)});
@@ -498,24 +513,25 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
       return end;
     };
     // Checked from the new start until the later paths resume, when everything placed has
-    // ended: the paths placed before may still move after this one has ended.
-    const auto placed = [&](double start) {
-      Schedule candidate = schedule;
-      const double resume = placeAt(candidate, start);
-      return std::make_pair(std::move(candidate), resume);
-    };
+    // ended: the paths placed before may still move after this one has ended. Probes move the
+    // starts in place and put them back exactly.
+    const std::vector<double> original = startsOf(schedule);
     const auto works = [&](std::size_t i) {
       ++report.simulations;
-      const auto [candidate, resume] = placed(starts[i]);
-      return respectsOrder(candidate) && collisionFree(candidate, starts[i], resume);
+      const double resume = placeAt(schedule, starts[i]);
+      const bool ok = respectsOrder(schedule) && collisionFree(schedule, starts[i], resume);
+      restoreStarts(schedule, original);
+      return ok;
+    };
+    const auto valid = [&](std::size_t i) {
+      const double resume = placeAt(schedule, starts[i]);
+      const bool ok = stretchValid(schedule, starts[i], resume, report);
+      restoreStarts(schedule, original);
+      return ok;
     };
     const std::size_t last = starts.size() - 1;  // starting where it is always works
     std::size_t pick = earliest(0, last, works);
-    while (pick < last) {
-      const auto [candidate, resume] = placed(starts[pick]);
-      if (stretchValid(candidate, starts[pick], resume, report)) break;
-      pick = earliest(pick + 1, last, works);
-    }
+    while (pick < last && !valid(pick)) pick = earliest(pick + 1, last, works);
     const double start = starts[pick];
     placeAt(schedule, start);
     const Task& before = paths[k - 1];

@@ -131,11 +131,17 @@ bool ScheduleTimeline::objectMovesAt(int object, double t) const {
   return latest && t <= latest->end();
 }
 
+void ScheduleTimeline::posesAt(double t, WorldState& state) const {
+  state.arms.resize(scene_->arms.size());
+  state.objects.resize(scene_->objects.size());
+  for (std::size_t a = 0; a < state.arms.size(); ++a) state.arms[a] = armAt(static_cast<int>(a), t);
+  for (std::size_t o = 0; o < state.objects.size(); ++o)
+    state.objects[o] = objectAt(static_cast<int>(o), t);
+}
+
 WorldState ScheduleTimeline::stateAt(double t) const {
   WorldState state;
-  for (int a = 0; a < static_cast<int>(scene_->arms.size()); ++a) state.arms.push_back(armAt(a, t));
-  for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o)
-    state.objects.push_back(objectAt(o, t));
+  posesAt(t, state);
   state.holding.assign(scene_->arms.size(), std::nullopt);
   // Event and frame times come from different sums of the same durations: compare them with a
   // little slack, so that a grasp holds at its own instant and a release only after it.
@@ -163,16 +169,27 @@ std::vector<PlanEvent> Schedule::planEvents() const {
 }
 
 double largestDisplacement(const Scene& scene, const WorldState& a, const WorldState& b) {
+  // Bodies that did not move are skipped: most are still most of the time, and this runs for
+  // every span the samplings bisect.
   double largest = 0.0;
   for (std::size_t i = 0; i < scene.arms.size(); ++i) {
+    if (a.arms[i] == b.arms[i]) continue;
     const ArmPose pa = forwardKinematics(scene.arms[i], a.arms[i]);
     const ArmPose pb = forwardKinematics(scene.arms[i], b.arms[i]);
     largest = std::max({largest, (pa.elbow - pb.elbow).norm(), (pa.wrist - pb.wrist).norm()});
   }
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    for (const auto& v : scene.objects[i].polygon.vertices)
-      largest = std::max(
-          largest, (transformPoint(a.objects[i], v) - transformPoint(b.objects[i], v)).norm());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Pose2& pa = a.objects[i];
+    const Pose2& pb = b.objects[i];
+    if (pa.x == pb.x && pa.y == pb.y && pa.theta == pb.theta) continue;
+    const double ca = std::cos(pa.theta), sa = std::sin(pa.theta);
+    const double cb = std::cos(pb.theta), sb = std::sin(pb.theta);
+    for (const auto& v : scene.objects[i].polygon.vertices) {
+      const double dx = (cb - ca) * v.x() - (sb - sa) * v.y() + (pb.x - pa.x);
+      const double dy = (sb - sa) * v.x() + (cb - ca) * v.y() + (pb.y - pa.y);
+      largest = std::max(largest, std::hypot(dx, dy));
+    }
+  }
   return largest;
 }
 

@@ -1,5 +1,7 @@
 #include "validation/body_states.h"
 
+#include <cmath>
+
 #include "mamp/core/arm_kinematics.h"
 
 namespace mamp::sequencing::validation {
@@ -20,9 +22,20 @@ ArmState makeArmState(const Arm& arm, const ArmConfig& q) {
 
 ObjectState makeObjectState(const MovableObject& object, const Pose2& pose) {
   ObjectState s;
-  s.world = transformed(object.polygon, pose);
-  s.box = boundingBox(s.world);
+  setObjectState(s, object, pose);
   return s;
+}
+
+void setObjectState(ObjectState& state, const MovableObject& object, const Pose2& pose) {
+  // transformed(), with the rotation computed once: the same arithmetic, the same bits.
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const auto& local = object.polygon.vertices;
+  auto& world = state.world.vertices;
+  world.resize(local.size());
+  for (std::size_t i = 0; i < local.size(); ++i)
+    world[i] = Vec2(pose.x + (c * local[i].x() - s * local[i].y()),
+                    pose.y + (s * local[i].x() + c * local[i].y()));
+  state.box = boundingBox(state.world);
 }
 
 }  // namespace mamp::sequencing::validation

@@ -28,5 +28,7 @@ struct ObjectState {
 
 ArmState makeArmState(const Arm& arm, const ArmConfig& q);
 ObjectState makeObjectState(const MovableObject& object, const Pose2& pose);
+/// makeObjectState into an existing state, reusing its storage (one sine and cosine per pose).
+void setObjectState(ObjectState& state, const MovableObject& object, const Pose2& pose);
 
 }  // namespace mamp::sequencing::validation

@@ -116,8 +116,8 @@ void checkStatesBetween(ValidationContext& c, int k) {
     const double s = static_cast<double>(i) / n;
     for (std::size_t o = 0; o < view.objects.size(); ++o)
       if (movingObjects[o])
-        objectScratch[o] =
-            makeObjectState(scene.objects[o], interpolate(f0.objects[o], f1.objects[o], s));
+        setObjectState(objectScratch[o], scene.objects[o],
+                       interpolate(f0.objects[o], f1.objects[o], s));
     for (std::size_t a = 0; a < view.arms.size(); ++a)
       if (movingArms[a])
         armScratch[a] = makeArmState(scene.arms[a], interpolate(f0.arms[a], f1.arms[a], s));

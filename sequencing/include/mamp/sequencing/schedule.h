@@ -77,6 +77,8 @@ class ScheduleTimeline {
 
   /// An arm holds from its grasp event to its release event, both instants included.
   WorldState stateAt(double t) const;
+  /// The arms' configurations and the objects' poses at time t (not the holds), into `state`.
+  void posesAt(double t, WorldState& state) const;
   ArmConfig armAt(int arm, double t) const;
   Pose2 objectAt(int object, double t) const;
   /// True when some motion moves `arm` at time t (its ends included).
