@@ -203,8 +203,15 @@ TEST(GeneratedScenesThroughTheProgram, ExitCodesAreNeverInvalidPlanOrInternalErr
 
 // scripts/soak.sh: MAMP_SOAK_FIRST, MAMP_SOAK_COUNT, MAMP_SOAK_STRIDE (take every STRIDE-th seed,
 // for sharding), MAMP_SOAK_OBJECTS (min-max), MAMP_SOAK_ARMS (min-max), MAMP_SOAK_TIME_LIMIT,
-// MAMP_SOAK_KEEP (a folder for the scenes that broke a property). Prints one line per scene and a
-// total; fails when a property broke.
+// MAMP_SOAK_KEEP (a folder for the scenes that broke a property), MAMP_SOAK_SCENE_OUT (write the
+// scene there, for a run through the mamp program). Prints one line per scene; fails when a
+// property broke.
+std::string underscored(std::string text) {
+  for (char& ch : text)
+    if (ch == ' ') ch = '_';
+  return text;
+}
+
 int envInt(const char* name, int fallback) {
   const char* value = std::getenv(name);
   return value ? std::atoi(value) : fallback;
@@ -229,19 +236,21 @@ TEST(Soak, GeneratedScenes) {
   const char* limit = std::getenv("MAMP_SOAK_TIME_LIMIT");
   const double timeLimit = limit ? std::atof(limit) : 0.5;
   const char* keep = std::getenv("MAMP_SOAK_KEEP");
+  const char* sceneOut = std::getenv("MAMP_SOAK_SCENE_OUT");
   for (int i = 0; i < count; i += stride) {
     const auto seed = static_cast<std::uint64_t>(first + i);
     const SceneGeneratorOptions options =
         sceneOptions(seed, minObjects, maxObjects, minArms, maxArms);
     const std::string keepAs =
-        keep ? std::string(keep) + "/scene_" + std::to_string(seed) + ".yaml" : "";
+        sceneOut ? std::string(sceneOut)
+                 : (keep ? std::string(keep) + "/scene_" + std::to_string(seed) + ".yaml" : "");
     SceneOutcome o = checkScene(options, timeLimit, keepAs);
-    if (keep && o.problems.empty()) std::remove(keepAs.c_str());
+    if (!sceneOut && keep && o.problems.empty()) std::remove(keepAs.c_str());
     std::cout << "SOAK seed=" << seed << " objects=" << options.objects << " arms=" << options.arms
               << " generated=" << o.generated
-              << " outcome=" << (o.generated ? o.planned : "gave up") << " plans=" << o.plans
-              << " invalid=" << o.invalidPlans << " steps_checked=" << o.stepsChecked
-              << " steps_discarded=" << o.stepsDiscarded
+              << " outcome=" << underscored(o.generated ? o.planned : "gave up")
+              << " plans=" << o.plans << " invalid=" << o.invalidPlans
+              << " steps_checked=" << o.stepsChecked << " steps_discarded=" << o.stepsDiscarded
               << " candidates_discarded=" << o.candidatesDiscarded
               << " problems=" << o.problems.size() << " failure=\""
               << (o.generated ? o.failure : o.generatorFailure) << "\"\n";
