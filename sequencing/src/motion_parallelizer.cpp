@@ -74,33 +74,50 @@ ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
     std::string strategy;
     Schedule schedule;
     std::vector<OverlapRecord> overlaps;
+    int mergedReturns, waits;
   };
   std::vector<Offer> offers;
+  // Returns to rest dropped as the paper does, arms waiting where they are (A); and then, where
+  // that was not clear, arms going at once to where they are needed next (B). Forward overlap
+  // runs on both: which is shorter depends on the scene.
+  ParallelizationReport waiting, early;
   Schedule merged = schedule;
-  dropReturnsToRest(merged, report);
+  dropReturnsToRest(merged, false, waiting);
+  early.mergedReturns = waiting.mergedReturns;
+  early.waits = waiting.waits;
+  Schedule movedEarly = merged;
+  dropReturnsToRest(movedEarly, true, early);
+  const bool distinct = early.waits != waiting.waits;
+  for (const ParallelizationReport* r : {&waiting, &early}) {
+    report.simulations += r->simulations;
+    report.stepsChecked += r->stepsChecked;
+    report.stepsDiscarded += r->stepsDiscarded;
+    if (report.firstDiscarded.empty()) report.firstDiscarded = r->firstDiscarded;
+  }
   const std::string& strategy = config_.parallelizer;
-  if (strategy == "backward" || strategy == "best") {
+  const auto run = [&](const std::string& name, const Schedule& base,
+                       const ParallelizationReport& merges, bool backward) {
     ParallelizationReport steps;
-    Schedule candidate = merged;
-    overlapBackward(candidate, steps);
+    Schedule candidate = base;
+    if (backward)
+      overlapBackward(candidate, steps);
+    else
+      overlapForward(candidate, steps);
     report.simulations += steps.simulations;
     report.stepsChecked += steps.stepsChecked;
     report.stepsDiscarded += steps.stepsDiscarded;
     if (report.firstDiscarded.empty()) report.firstDiscarded = steps.firstDiscarded;
-    offers.push_back({"backward", std::move(candidate), steps.overlaps});
-  }
+    offers.push_back(
+        {name, std::move(candidate), steps.overlaps, merges.mergedReturns, merges.waits});
+  };
+  if (strategy == "backward" || strategy == "best") run("backward", merged, waiting, true);
   if (strategy == "forward" || strategy == "best") {
-    ParallelizationReport steps;
-    Schedule candidate = merged;
-    overlapForward(candidate, steps);
-    report.simulations += steps.simulations;
-    report.stepsChecked += steps.stepsChecked;
-    report.stepsDiscarded += steps.stepsDiscarded;
-    if (report.firstDiscarded.empty()) report.firstDiscarded = steps.firstDiscarded;
-    offers.push_back({"forward", std::move(candidate), steps.overlaps});
+    run("forward", merged, waiting, false);
+    if (distinct) run("forward, arms moved early", movedEarly, early, false);
   }
-  offers.push_back({"returns dropped", std::move(merged), {}});
-  offers.push_back({"sequential", std::move(schedule), {}});
+  offers.push_back(
+      {"returns dropped", std::move(merged), {}, waiting.mergedReturns, waiting.waits});
+  offers.push_back({"sequential", std::move(schedule), {}, 0, 0});
   std::stable_sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) {
     return a.schedule.makespan() < b.schedule.makespan() - 1e-9;
   });
@@ -123,6 +140,8 @@ ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
       if (record.valid || offer.strategy == "sequential") {
         report.strategy = offer.strategy;
         report.overlaps = offer.overlaps;
+        report.mergedReturns = offer.mergedReturns;
+        report.waits = offer.waits;
         chosen =
             ParallelizedPlan{std::move(offer.schedule), std::move(plan), std::move(validation)};
       }
@@ -251,8 +270,9 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
       const bool aMoves = timeline.armMovesAt(a, t);
       for (int b = a + 1; b < static_cast<int>(scene.arms.size()); ++b)
         if ((aMoves || timeline.armMovesAt(b, t)) &&
-            geometry_->armsCollide(a, s.arms[a], b, s.arms[b]))
+            geometry_->armsCollide(a, s.arms[a], b, s.arms[b])) {
           return false;
+        }
     }
     for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
       const bool oMoves = timeline.objectMovesAt(o, t);
@@ -297,7 +317,36 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
   return true;
 }
 
-void MotionParallelizer::dropReturnsToRest(Schedule& schedule,
+std::optional<Motion> MotionParallelizer::directTransit(int arm, const ArmConfig& from,
+                                                        const ArmConfig& to,
+                                                        std::vector<ArmConfig> others) const {
+  Motion direct;
+  direct.kind = Motion::Kind::Transit;
+  direct.arms = {arm};
+  if (sameConfig(from, to)) {  // already there: a motion of no duration
+    direct.configs = {{to}};
+    direct.times = {0.0};
+    return direct;
+  }
+  others[arm] = from;
+  auto si = makeArmSpaceInformation(geometry_, arm, others, {config_.planning.collisionStep});
+  ob::ScopedState<> start(si), goal(si);
+  setArmConfig(start.get(), from);
+  setArmConfig(goal.get(), to);
+  if (!si->isValid(start.get()) || !si->isValid(goal.get())) return std::nullopt;
+  const auto outcome =
+      planners::solvePathQuery(si, start.get(), goal.get(), config_.planning.armPlanner,
+                               {config_.planning.timeLimit, config_.planning.simplify});
+  if (!outcome.solved) return std::nullopt;
+  for (const auto* state : outcome.path->getStates())
+    direct.configs.push_back({armConfigOf(state)});
+  direct.configs.front() = {from};
+  direct.configs.back() = {to};
+  timeMotion(direct, config_.maxJointSpeed);
+  return direct;
+}
+
+void MotionParallelizer::dropReturnsToRest(Schedule& schedule, bool goEarly,
                                            ParallelizationReport& report) const {
   const Scene& scene = geometry_->scene();
   for (std::size_t i = schedule.motions().size(); i-- > 0;) {
@@ -312,61 +361,45 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule,
     if (out.motion.kind != Motion::Kind::Transit ||
         !sameConfig(out.motion.configs.front()[0], scene.arms[arm].rest))
       continue;
-
-    // The arm stays where it was (X) and later goes straight to where it was heading (Y), planned
-    // with the other arms where they are when it leaves.
-    const ArmConfig x = back.motion.configs.front()[0];
-    const ArmConfig y = out.motion.finalConfig(0);
-    std::vector<ArmConfig> others = schedule.stateAt(out.start).arms;
-    others[arm] = x;
     // Events ride on motions: the return itself carries none (releases ride on carries, the
     // receiver's arrival at a handoff on a transit to a grasp), and the way out keeps its id.
     const int backId = back.id;
     if (std::any_of(schedule.events().begin(), schedule.events().end(),
                     [&](const ScheduledEvent& e) { return e.motionId == backId; }))
       continue;
-    Schedule candidate = schedule;
-    auto& motions = candidate.motions();
-    if (sameConfig(x, y)) {
-      // Already there: the way out becomes a motion of no duration.
-      Motion stay;
+    const ArmConfig x = back.motion.configs.front()[0];
+    const ArmConfig y = out.motion.finalConfig(0);
+    const bool consecutive = j == i + 1;
+
+    // Either the arm stays where it was (X) and later goes straight to where it was heading (Y),
+    // planned with the other arms where they are when it leaves; or (goEarly) it goes straight
+    // to Y at once, planned with the others where they are then, and waits there.
+    {
+      const bool late = !goEarly;
+      if (!late && consecutive) continue;  // the same thing
+      const auto direct =
+          directTransit(arm, x, y, schedule.stateAt(late ? out.start : back.start).arms);
+      if (!direct) continue;
+      Schedule candidate = schedule;
+      auto& motions = candidate.motions();
+      Motion stay;  // the other end: a motion of no duration, keeping its events
       stay.kind = Motion::Kind::Transit;
       stay.arms = {arm};
-      stay.configs = {{y}};
+      stay.configs = {{late ? x : y}};
       stay.times = {0.0};
-      motions[j].motion = std::move(stay);
-    } else {
-      auto si = makeArmSpaceInformation(geometry_, arm, others, {config_.planning.collisionStep});
-      ob::ScopedState<> start(si), goal(si);
-      setArmConfig(start.get(), x);
-      setArmConfig(goal.get(), y);
-      if (!si->isValid(start.get())) continue;
-      const auto outcome =
-          planners::solvePathQuery(si, start.get(), goal.get(), config_.planning.armPlanner,
-                                   {config_.planning.timeLimit, config_.planning.simplify});
-      if (!outcome.solved) continue;
-      Motion direct;
-      direct.kind = Motion::Kind::Transit;
-      direct.arms = {arm};
-      for (const auto* state : outcome.path->getStates())
-        direct.configs.push_back({armConfigOf(state)});
-      direct.configs.front() = {x};
-      direct.configs.back() = {y};
-      timeMotion(direct, config_.maxJointSpeed);
-      motions[j].motion = std::move(direct);
+      motions[late ? j : i].motion = *direct;
+      motions[late ? i : j].motion = std::move(stay);
+      candidate.retimeSequentially();
+      // From where the return was to where the way out was.
+      const double from = motions[i].start;
+      const double to = motions[j].end();
+      ++report.simulations;
+      if (!respectsOrder(candidate) || !collisionFree(candidate, from, to) ||
+          !stretchValid(candidate, from, to, report))
+        continue;
+      schedule = std::move(candidate);
+      ++(consecutive ? report.mergedReturns : report.waits);
     }
-    motions.erase(motions.begin() + static_cast<std::ptrdiff_t>(i));
-    candidate.retimeSequentially();
-    // From where the return was to where the arm has arrived: the arm waits at X meanwhile.
-    const double from = i < motions.size() ? motions[i].start : candidate.makespan();
-    const double to = motions[j - 1].end();
-    ++report.simulations;
-    if (!respectsOrder(candidate) || !collisionFree(candidate, from, to) ||
-        !stretchValid(candidate, from, to, report))
-      continue;
-    const bool consecutive = j == i + 1;
-    schedule = std::move(candidate);
-    ++(consecutive ? report.mergedReturns : report.waits);
   }
 }
 
@@ -471,19 +504,20 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
   for (std::size_t k = 1; k < paths.size(); ++k) {
     const Task& task = paths[k];
     const double current = motions[task.begin].start;
-    // Not before the path before it starts, nor before its arms are free and its objects put down.
-    double notBefore = motions[paths[k - 1].begin].start;
-    std::vector<double> carriedUntil(objectCount, 0.0);
-    std::vector<int> carried;
-    for (std::size_t i = task.begin; i < task.end; ++i)
-      if (motions[i].motion.kind == Motion::Kind::Carry)
-        carried.push_back(motions[i].motion.object);
+    // Not before its arms are free and its objects put down (the order check does the rest).
+    double notBefore = 0.0;
+    // The task's first carry of each object comes this long after the task's start.
+    std::vector<double> firstCarry(objectCount, -1.0);
+    for (std::size_t i = task.begin; i < task.end; ++i) {
+      const Motion& m = motions[i].motion;
+      if (m.kind == Motion::Kind::Carry && firstCarry[m.object] < 0.0)
+        firstCarry[m.object] = motions[i].start - current;
+    }
     for (std::size_t i = 0; i < task.begin; ++i) {
       const Motion& m = motions[i].motion;
       if (sharesArm(m.arms, task.arms)) notBefore = std::max(notBefore, motions[i].end());
-      if (m.kind == Motion::Kind::Carry &&
-          std::find(carried.begin(), carried.end(), m.object) != carried.end())
-        notBefore = std::max(notBefore, motions[i].end());
+      if (m.kind == Motion::Kind::Carry && firstCarry[m.object] >= 0.0)
+        notBefore = std::max(notBefore, motions[i].end() - firstCarry[m.object]);
     }
     if (notBefore >= current - 1e-9) continue;  // already as early as its arms and objects allow
     std::vector<double> starts;

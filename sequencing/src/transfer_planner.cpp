@@ -397,7 +397,7 @@ class TransferPlanner::Builder {
       if (std::find(held.holds.begin(), held.holds.end(), h) == held.holds.end())
         taking.push_back(h);
     event(EventType::Release, armsOf(releasing), nullptr, true);
-    for (int arm : sortedArms(releasing))
+    for (int arm : retreatOrder(releasing, taking))
       if (!transit(arm, rest_[arm])) return false;
     const auto& configs = *configsAt(nextInterval.grasp, nextInterval.from);
     for (const auto& h : taking)
@@ -411,6 +411,21 @@ class TransferPlanner::Builder {
     if (type == EventType::Swap) ++out_.transfer.swaps;
     if (type == EventType::Regrasp) ++out_.transfer.regrasps;
     return true;
+  }
+
+  /// The releasing arms go to rest one after the other, each planned with the others where they
+  /// are: first those that take no new hold, then the others in the reverse of the order they
+  /// approach again, so that the first to approach is the last to leave. Its way to rest and
+  /// back are then consecutive, and motion parallelization can join them into one transit.
+  static std::vector<int> retreatOrder(const std::vector<ArmHold>& releasing,
+                                       const std::vector<ArmHold>& taking) {
+    std::vector<int> order;
+    for (int arm : sortedArms(releasing))
+      if (holdIndex(Grasp{taking}, arm) < 0) order.push_back(arm);
+    for (auto it = taking.rbegin(); it != taking.rend(); ++it)
+      for (const auto& h : releasing)
+        if (h.arm == it->arm) order.push_back(h.arm);
+    return order;
   }
 
   static std::vector<int> sortedArms(const std::vector<ArmHold>& holds) {

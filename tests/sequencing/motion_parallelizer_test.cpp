@@ -56,7 +56,7 @@ TEST(MotionParallelizer, Koga1992BeatsTheSequentialPlanByThePapersTarget) {
   ASSERT_TRUE(run.result.parallelization.has_value());
   const auto& report = *run.result.parallelization;
   EXPECT_LT(run.result.makespan, run.result.sequentialMakespan);
-  EXPECT_LE(run.result.makespan, 0.70 * run.result.sequentialMakespan);
+  EXPECT_LE(run.result.makespan, 0.62 * run.result.sequentialMakespan);  // issue 11 (was 0.665)
   EXPECT_DOUBLE_EQ(report.parallelMakespan, run.result.makespan);
   EXPECT_DOUBLE_EQ(report.sequentialMakespan, run.result.sequentialMakespan);
   EXPECT_GE(report.mergedReturns, 1);  // ARM_2 goes from OBJ_3's goal straight to OBJ_1
@@ -166,10 +166,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(::testing::Values("relay_dead_end.yaml",
                                          "tests/data/scenes/relay_dead_end_one_grasp.yaml"),
                        ::testing::Values("backward", "forward", "best")),
-    [](const auto& info) {
-      const std::string scene = std::get<0>(info.param);
+    [](const auto& tested) {
+      const std::string scene = std::get<0>(tested.param);
       return std::string(scene.find("one_grasp") != std::string::npos ? "OneGrasp" : "TwoGrasps") +
-             "_" + std::get<1>(info.param);
+             "_" + std::get<1>(tested.param);
     });
 
 /// The arms holding `object` in a frame.
@@ -191,9 +191,11 @@ TEST(Handoff, TheReceiverComesWhileTheGiverHoldsAndBothHoldAtTheHandoff) {
     // One event: ARM_1 gives, ARM_2 takes; no release of the object by ARM_1 before it.
     ASSERT_EQ(e.fromArms, std::vector<int>{0});
     ASSERT_EQ(e.toArms, std::vector<int>{1});
-    for (const auto& r : plan.events)
-      if (r.object == e.object && r.type == EventType::Release)
+    for (const auto& r : plan.events) {
+      if (r.object == e.object && r.type == EventType::Release) {
         EXPECT_NE(r.fromArms, std::vector<int>{0}) << scene.objects[e.object].name;
+      }
+    }
     // At the handoff's frame both arms hold the box; before it ARM_1 alone, after it ARM_2 alone.
     std::size_t k = 0;
     while (k < plan.frames.size() && plan.frames[k].t < e.t - 1e-9) ++k;

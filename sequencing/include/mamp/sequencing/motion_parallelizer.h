@@ -3,7 +3,7 @@
 //  - two consecutive paths of the same arm: the return to rest between them is dropped and the
 //    arm goes directly from one grasp position to the next (a new transit path);
 //  - beyond the paper, an arm that would return to rest only to leave again later waits where it
-//    is, when that is collision-free;
+//    is, or goes at once to where it will be needed and waits there, when that is collision-free;
 //  - two consecutive paths of different arms (tau1 then tau2): a dichotomic search over the
 //    discretised tau1 finds the earliest start of tau2 during tau1 at which the moving arms and
 //    the objects they carry never collide (arm-arm, carried object vs carried object, and carried
@@ -101,7 +101,11 @@ class MotionParallelizer {
     std::vector<int> arms;
   };
 
-  void dropReturnsToRest(Schedule& schedule, ParallelizationReport& report) const;
+  void dropReturnsToRest(Schedule& schedule, bool goEarly, ParallelizationReport& report) const;
+  /// The arm's transit from `from` to `to` with the other arms at `others` (the configured arm
+  /// planner), or nothing when none is found.
+  std::optional<Motion> directTransit(int arm, const ArmConfig& from, const ArmConfig& to,
+                                      std::vector<ArmConfig> others) const;
   /// The paper's walk from the end: each path starts as early as possible during the one
   /// before it, the rest of the plan moving with it.
   void overlapBackward(Schedule& schedule, ParallelizationReport& report) const;
