@@ -70,84 +70,115 @@ ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
                                                  ParallelizationReport& report) const {
   const Scene& scene = geometry_->scene();
   report.sequentialMakespan = schedule.makespan();
+  const Schedule sequential = schedule;
+
+  // The ways to make a candidate. Returns to rest are dropped as the paper does, arms waiting
+  // where they are; "moved early" then, where that was not clear, sends arms at once to where
+  // they are needed next. Forward overlap runs on both: which is shorter depends on the scene.
+  enum class Overlap { None, Backward, Forward };
+  struct Recipe {
+    std::string name;
+    bool early;
+    Overlap overlap;
+  };
   struct Offer {
-    std::string strategy;
+    Recipe recipe;
+    bool stepsChecked;  // made with the validator checking each step
     Schedule schedule;
     std::vector<OverlapRecord> overlaps;
-    int mergedReturns, waits;
+    int mergedReturns = 0, waits = 0;
+    bool validated = false;
   };
-  std::vector<Offer> offers;
-  // Returns to rest dropped as the paper does, arms waiting where they are (A); and then, where
-  // that was not clear, arms going at once to where they are needed next (B). Forward overlap
-  // runs on both: which is shorter depends on the scene.
-  ParallelizationReport waiting, early;
-  Schedule merged = schedule;
-  dropReturnsToRest(merged, false, waiting);
-  early.mergedReturns = waiting.mergedReturns;
-  early.waits = waiting.waits;
-  Schedule movedEarly = merged;
-  dropReturnsToRest(movedEarly, true, early);
-  const bool distinct = early.waits != waiting.waits;
-  for (const ParallelizationReport* r : {&waiting, &early}) {
-    report.simulations += r->simulations;
-    report.stepsChecked += r->stepsChecked;
-    report.stepsDiscarded += r->stepsDiscarded;
-    if (report.firstDiscarded.empty()) report.firstDiscarded = r->firstDiscarded;
-  }
-  const std::string& strategy = config_.parallelizer;
-  const auto run = [&](const std::string& name, const Schedule& base,
-                       const ParallelizationReport& merges, bool backward) {
-    ParallelizationReport steps;
-    Schedule candidate = base;
-    if (backward)
-      overlapBackward(candidate, steps);
-    else
-      overlapForward(candidate, steps);
+  const auto add = [&](const ParallelizationReport& steps) {
     report.simulations += steps.simulations;
     report.stepsChecked += steps.stepsChecked;
     report.stepsDiscarded += steps.stepsDiscarded;
     if (report.firstDiscarded.empty()) report.firstDiscarded = steps.firstDiscarded;
-    offers.push_back(
-        {name, std::move(candidate), steps.overlaps, merges.mergedReturns, merges.waits});
   };
-  if (strategy == "backward" || strategy == "best") run("backward", merged, waiting, true);
-  if (strategy == "forward" || strategy == "best") {
-    run("forward", merged, waiting, false);
-    if (distinct) run("forward, arms moved early", movedEarly, early, false);
-  }
-  offers.push_back(
-      {"returns dropped", std::move(merged), {}, waiting.mergedReturns, waiting.waits});
-  offers.push_back({"sequential", std::move(schedule), {}, 0, 0});
-  std::stable_sort(offers.begin(), offers.end(), [](const Offer& a, const Offer& b) {
-    return a.schedule.makespan() < b.schedule.makespan() - 1e-9;
-  });
-
-  // Shortest first; the first the validator accepts whole is the result. The sequential schedule
-  // is valid by construction: it is the last resort, and is returned with its report even if not.
-  std::optional<ParallelizedPlan> chosen;
-  for (Offer& offer : offers) {
-    CandidateRecord record{offer.strategy, offer.schedule.makespan(), false, false, ""};
-    if (!chosen) {
-      Plan plan = planOf(scene, offer.schedule, sequence, maxStep_, config_.maxJointSpeed);
-      ValidationReport validation = validatePlan(scene, plan);
-      record.validated = true;
-      record.valid = validation.valid();
-      if (!record.valid) {
-        ++report.candidatesDiscarded;
-        if (!validation.violations.empty())
-          record.firstViolation = formatViolation(validation.violations.front());
-      }
-      if (record.valid || offer.strategy == "sequential") {
-        report.strategy = offer.strategy;
-        report.overlaps = offer.overlaps;
-        report.mergedReturns = offer.mergedReturns;
-        report.waits = offer.waits;
-        chosen =
-            ParallelizedPlan{std::move(offer.schedule), std::move(plan), std::move(validation)};
-      }
+  // The bases, made once for the first round of candidates.
+  ParallelizationReport waiting, early;
+  Schedule merged = schedule;
+  dropReturnsToRest(merged, false, false, waiting);
+  early.mergedReturns = waiting.mergedReturns;
+  early.waits = waiting.waits;
+  Schedule movedEarly = merged;
+  dropReturnsToRest(movedEarly, true, false, early);
+  add(waiting);
+  add(early);
+  const bool distinct = early.waits != waiting.waits;
+  const auto make = [&](const Recipe& recipe, bool checkSteps) {
+    ParallelizationReport steps;
+    Offer offer{recipe, checkSteps, sequential, {}, 0, 0, false};
+    if (recipe.overlap == Overlap::None && !recipe.early && recipe.name == "sequential")
+      return offer;
+    if (checkSteps) {
+      dropReturnsToRest(offer.schedule, false, true, steps);
+      if (recipe.early) dropReturnsToRest(offer.schedule, true, true, steps);
+    } else {
+      offer.schedule = recipe.early ? movedEarly : merged;
+      steps.mergedReturns = (recipe.early ? early : waiting).mergedReturns;
+      steps.waits = (recipe.early ? early : waiting).waits;
     }
-    report.candidates.push_back(std::move(record));
+    offer.mergedReturns = steps.mergedReturns;
+    offer.waits = steps.waits;
+    if (recipe.overlap == Overlap::Backward) overlapBackward(offer.schedule, checkSteps, steps);
+    if (recipe.overlap == Overlap::Forward) overlapForward(offer.schedule, checkSteps, steps);
+    offer.overlaps = steps.overlaps;
+    add(steps);
+    return offer;
+  };
+
+  const std::string& strategy = config_.parallelizer;
+  std::vector<Offer> offers;
+  if (strategy == "backward" || strategy == "best")
+    offers.push_back(make({"backward", false, Overlap::Backward}, false));
+  if (strategy == "forward" || strategy == "best") {
+    offers.push_back(make({"forward", false, Overlap::Forward}, false));
+    if (distinct)
+      offers.push_back(make({"forward, arms moved early", true, Overlap::Forward}, false));
   }
+  offers.push_back(make({"returns dropped", false, Overlap::None}, false));
+  offers.push_back(make({"sequential", false, Overlap::None}, false));
+
+  // Shortest first, each validated whole; the first valid one is the result. A candidate made
+  // without checking its steps that fails is made again with each step checked by the validator
+  // on the stretch it changes (rejected steps are discarded, the search going on to later
+  // starts), and that candidate joins the queue. The sequential schedule is valid by
+  // construction: the last resort, returned with its report whatever it says.
+  std::optional<ParallelizedPlan> chosen;
+  while (!chosen) {
+    Offer* next = nullptr;
+    for (Offer& offer : offers)
+      if (!offer.validated &&
+          (!next || offer.schedule.makespan() < next->schedule.makespan() - 1e-9))
+        next = &offer;
+    next->validated = true;
+    const bool last = next->recipe.name == "sequential";
+    Plan plan = planOf(scene, next->schedule, sequence, maxStep_, config_.maxJointSpeed);
+    ValidationReport validation = validatePlan(scene, plan);
+    CandidateRecord record{next->recipe.name + (next->stepsChecked ? ", steps checked" : ""),
+                           next->schedule.makespan(), true, validation.valid(), ""};
+    if (!record.valid) {
+      ++report.candidatesDiscarded;
+      if (!validation.violations.empty())
+        record.firstViolation = formatViolation(validation.violations.front());
+    }
+    report.candidates.push_back(record);
+    if (record.valid || last) {
+      report.strategy = record.strategy;
+      report.overlaps = next->overlaps;
+      report.mergedReturns = next->mergedReturns;
+      report.waits = next->waits;
+      chosen = ParallelizedPlan{next->schedule, std::move(plan), std::move(validation)};
+    } else if (!next->stepsChecked) {
+      const Recipe recipe = next->recipe;
+      offers.push_back(make(recipe, true));
+    }
+  }
+  // The candidates not validated, for the report.
+  for (const Offer& offer : offers)
+    if (!offer.validated)
+      report.candidates.push_back({offer.recipe.name, offer.schedule.makespan(), false, false, ""});
   report.parallelMakespan = chosen->schedule.makespan();
   return std::move(*chosen);
 }
@@ -346,7 +377,7 @@ std::optional<Motion> MotionParallelizer::directTransit(int arm, const ArmConfig
   return direct;
 }
 
-void MotionParallelizer::dropReturnsToRest(Schedule& schedule, bool goEarly,
+void MotionParallelizer::dropReturnsToRest(Schedule& schedule, bool goEarly, bool checkSteps,
                                            ParallelizationReport& report) const {
   const Scene& scene = geometry_->scene();
   for (std::size_t i = schedule.motions().size(); i-- > 0;) {
@@ -394,8 +425,8 @@ void MotionParallelizer::dropReturnsToRest(Schedule& schedule, bool goEarly,
       const double from = motions[i].start;
       const double to = motions[j].end();
       ++report.simulations;
-      if (!respectsOrder(candidate) || !collisionFree(candidate, from, to) ||
-          !stretchValid(candidate, from, to, report))
+      if (!respectsOrder(candidate) || !probeClear(candidate, from, to) ||
+          (checkSteps && !stretchValid(candidate, from, to, report)))
         continue;
       schedule = std::move(candidate);
       ++(consecutive ? report.mergedReturns : report.waits);
@@ -436,7 +467,8 @@ std::string MotionParallelizer::describe(const Schedule& schedule, const Task& t
   return text + ")";
 }
 
-void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationReport& report) const {
+void MotionParallelizer::overlapBackward(Schedule& schedule, bool checkSteps,
+                                         ParallelizationReport& report) const {
   const std::vector<Task> paths = tasks(schedule);
   for (std::size_t k = paths.size(); k-- > 1;) {
     const Task& first = paths[k - 1];
@@ -473,7 +505,7 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
     const auto works = [&](std::size_t i) {
       ++report.simulations;
       shift(offsets[i]);
-      const bool ok = respectsOrder(schedule) && collisionFree(schedule, firstStart, firstEnd);
+      const bool ok = respectsOrder(schedule) && probeClear(schedule, firstStart, firstEnd);
       restoreStarts(schedule, original);
       return ok;
     };
@@ -487,7 +519,7 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
     // after it, and so on up to the current start (the parent schedule, valid).
     const std::size_t last = offsets.size() - 1;
     std::size_t pick = earliest(0, last, works);
-    while (pick < last && !valid(pick)) pick = earliest(pick + 1, last, works);
+    while (checkSteps && pick < last && !valid(pick)) pick = earliest(pick + 1, last, works);
     const double offset = offsets[pick];
     if (offset < current - 1e-9) shift(offset);
     report.overlaps.push_back({describe(schedule, first), describe(schedule, second),
@@ -497,7 +529,8 @@ void MotionParallelizer::overlapBackward(Schedule& schedule, ParallelizationRepo
   std::reverse(report.overlaps.begin(), report.overlaps.end());
 }
 
-void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationReport& report) const {
+void MotionParallelizer::overlapForward(Schedule& schedule, bool checkSteps,
+                                        ParallelizationReport& report) const {
   const std::vector<Task> paths = tasks(schedule);
   auto& motions = schedule.motions();
   const std::size_t objectCount = geometry_->scene().objects.size();
@@ -553,7 +586,7 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
     const auto works = [&](std::size_t i) {
       ++report.simulations;
       const double resume = placeAt(schedule, starts[i]);
-      const bool ok = respectsOrder(schedule) && collisionFree(schedule, starts[i], resume);
+      const bool ok = respectsOrder(schedule) && probeClear(schedule, starts[i], resume);
       restoreStarts(schedule, original);
       return ok;
     };
@@ -565,7 +598,7 @@ void MotionParallelizer::overlapForward(Schedule& schedule, ParallelizationRepor
     };
     const std::size_t last = starts.size() - 1;  // starting where it is always works
     std::size_t pick = earliest(0, last, works);
-    while (pick < last && !valid(pick)) pick = earliest(pick + 1, last, works);
+    while (checkSteps && pick < last && !valid(pick)) pick = earliest(pick + 1, last, works);
     const double start = starts[pick];
     placeAt(schedule, start);
     const Task& before = paths[k - 1];

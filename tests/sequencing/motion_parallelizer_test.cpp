@@ -266,5 +266,36 @@ TEST(Handoff, EndsOnlyWhenTheReceiverHolds) {
   EXPECT_TRUE(MotionParallelizer::respectsOrder(later));
 }
 
+// Whatever the search's own simulation says, the plan returned is valid: with a simulation that
+// accepts every probe, the arms of shared_middle would run into each other, and the validator
+// alone has to throw those steps out.
+TEST(Parallelization, TheValidatorAloneKeepsThePlanValid) {
+  const PlannedRun run = planScene("shared_middle.yaml", "best", /*parallelize=*/false);
+  ASSERT_NO_FATAL_FAILURE(expectValid(run));
+  PipelineConfig config;
+  MotionParallelizer parallelizer(run.geometry, config);
+  parallelizer.setProbeCheck([](const Schedule&, double, double) { return true; });
+  ParallelizationReport report;
+  const ParallelizedPlan chosen =
+      parallelizer.parallelize(sequentialSchedule(run), run.result.sequence, report);
+  const Scene& scene = run.geometry->scene();
+  const ValidationReport verdict = validatePlan(scene, chosen.plan);
+  EXPECT_TRUE(verdict.valid()) << verdict.summary();
+  EXPECT_TRUE(chosen.validation.valid());
+  // The candidates made blindly failed whole, were counted with their first violation, and were
+  // made again with each step checked; the steps the validator rejected were counted too.
+  EXPECT_GE(report.candidatesDiscarded, 1);
+  bool namedAViolation = false;
+  for (const auto& c : report.candidates)
+    namedAViolation |=
+        c.validated && !c.valid && c.firstViolation.find("collision") != std::string::npos;
+  EXPECT_TRUE(namedAViolation);
+  EXPECT_GE(report.stepsDiscarded, 1);
+  EXPECT_NE(report.firstDiscarded.find(" collision "), std::string::npos) << report.firstDiscarded;
+  EXPECT_NE(report.strategy.find("steps checked"), std::string::npos) << report.strategy;
+  // And it is still a parallel plan, shorter than the sequential one.
+  EXPECT_LT(chosen.plan.makespan, run.result.sequentialMakespan - 1.0);
+}
+
 }  // namespace
 }  // namespace mamp::sequencing

@@ -15,14 +15,17 @@
 // in a carry while it holds an object), and each object's carries and events keep their order, so
 // a handoff ends only when the receiver holds the object.
 //
-// Validity: each probe is simulated densely with the planner's clearance (fast, FCL); the step a
-// search settles on then goes through the validator's checks (validateFrames) on the stretch of
-// the plan it changes, and a step they reject is discarded, counted, and the search goes on to
-// later starts (the sequential one is the parent, valid). Every candidate schedule a strategy
-// yields (and the one with only the returns dropped, and the sequential one) is then validated
-// whole, shortest first; the first valid one is the result.
+// Validity: each probe is simulated densely with the planner's clearance (fast, FCL). Every
+// candidate schedule (backward, forward, forward with arms moved early, only the returns dropped,
+// sequential) is then validated whole, shortest first, and the first valid one is the result.
+// A candidate that fails is discarded (counted, with its first violation) and made again with
+// the validator checking each step the search settles on, on the stretch of the plan the step
+// changes (validateFrames); a step it rejects is discarded and counted, and the search goes on to
+// later starts, the last being the parent schedule, valid. The sequential schedule, valid by
+// construction, is the last resort.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,7 +46,8 @@ struct OverlapRecord {
 
 /// A whole schedule offered as the result, and the validator's verdict on it.
 struct CandidateRecord {
-  std::string strategy;  // backward | forward | returns dropped | sequential
+  std::string strategy;  // backward | forward | forward, arms moved early | returns dropped |
+                         // sequential (", steps checked" when remade)
   double makespan = 0.0;
   bool validated = false;  // validated whole (candidates after the first valid one are not)
   bool valid = false;
@@ -62,7 +66,7 @@ struct ParallelizationReport {
   int candidatesDiscarded = 0;  // whole candidate schedules the validator rejected
   std::string strategy;         // the candidate chosen
   std::vector<OverlapRecord> overlaps;
-  std::vector<CandidateRecord> candidates;  // shortest first
+  std::vector<CandidateRecord> candidates;  // in the order validated, then the others
 
   double ratio() const {
     return sequentialMakespan > 0.0 ? parallelMakespan / sequentialMakespan : 1.0;
@@ -91,6 +95,11 @@ class MotionParallelizer {
   /// step between checked states.
   bool collisionFree(const Schedule& schedule, double from, double to) const;
 
+  /// Replaces the dense simulation that judges each probe (collisionFree). For tests: with a
+  /// check that accepts everything, the validator alone must keep the plans valid.
+  using ProbeCheck = std::function<bool(const Schedule&, double from, double to)>;
+  void setProbeCheck(ProbeCheck check) { probeCheck_ = std::move(check); }
+
   /// True when no arm does two things at once (its motions keep their order, and it moves only in
   /// a carry while it holds an object) and every object's carries and events keep their order.
   static bool respectsOrder(const Schedule& schedule);
@@ -101,17 +110,18 @@ class MotionParallelizer {
     std::vector<int> arms;
   };
 
-  void dropReturnsToRest(Schedule& schedule, bool goEarly, ParallelizationReport& report) const;
+  void dropReturnsToRest(Schedule& schedule, bool goEarly, bool checkSteps,
+                         ParallelizationReport& report) const;
   /// The arm's transit from `from` to `to` with the other arms at `others` (the configured arm
   /// planner), or nothing when none is found.
   std::optional<Motion> directTransit(int arm, const ArmConfig& from, const ArmConfig& to,
                                       std::vector<ArmConfig> others) const;
   /// The paper's walk from the end: each path starts as early as possible during the one
   /// before it, the rest of the plan moving with it.
-  void overlapBackward(Schedule& schedule, ParallelizationReport& report) const;
+  void overlapBackward(Schedule& schedule, bool checkSteps, ParallelizationReport& report) const;
   /// Beyond the paper, from the beginning: each path starts as early as its arms and objects
   /// allow (not before the path before it starts) among the paths already placed.
-  void overlapForward(Schedule& schedule, ParallelizationReport& report) const;
+  void overlapForward(Schedule& schedule, bool checkSteps, ParallelizationReport& report) const;
   /// The validator's checks on the frames of [from, to] of a candidate step; a rejection is
   /// counted in the report.
   bool stretchValid(const Schedule& candidate, double from, double to,
@@ -119,10 +129,15 @@ class MotionParallelizer {
   std::vector<Task> tasks(const Schedule& schedule) const;
   std::string describe(const Schedule& schedule, const Task& task) const;
 
+  bool probeClear(const Schedule& schedule, double from, double to) const {
+    return probeCheck_ ? probeCheck_(schedule, from, to) : collisionFree(schedule, from, to);
+  }
+
   SceneGeometryPtr geometry_;
   PipelineConfig config_;
   double step_;
   double maxStep_;
+  ProbeCheck probeCheck_;
 };
 
 }  // namespace mamp::sequencing
