@@ -73,6 +73,58 @@ def plot_pipeline(records, folder):
     plt.close(fig)
 
 
+def median(values):
+    values = sorted(v for v in values if v == v)
+    if not values:
+        return float("nan")
+    middle = len(values) // 2
+    return values[middle] if len(values) % 2 else 0.5 * (values[middle - 1] + values[middle])
+
+
+def plot_scaling(records, folder):
+    """Generated scenes: time per stage against the object count, object queries against the
+    sequencer's bound n 2^(n-1), and the ratio of parallel to sequential makespan."""
+    records = [r for r in records if "objects" in r and "seconds" in r]
+    if not records:
+        return
+    configs = sorted({r["config"] for r in records})
+    counts = sorted({r["objects"] for r in records})
+    fig, (times, queries, ratios) = plt.subplots(1, 3, figsize=(15, 4.5))
+    for config in configs:
+        mine = [r for r in records if r["config"] == config]
+        def at(n, key):
+            return median([r[key] for r in mine if r["objects"] == n])
+        line, = times.plot(counts, [at(n, "seconds") for n in counts], marker="o",
+                           label="%s total" % config)
+        for key, style in (("seconds_sequencing", "--"), ("seconds_arm_planning", ":"),
+                           ("seconds_parallelization", "-.")):
+            times.plot(counts, [at(n, key) for n in counts], linestyle=style, color=line.get_color(),
+                       label="%s %s" % (config, key.replace("seconds_", "").replace("_", " ")))
+        queries.plot(counts, [at(n, "object_queries") for n in counts], marker="o",
+                     color=line.get_color(), label=config)
+        planned = [r for r in mine if r["success"]]
+        ratios.plot(counts, [median([r["makespan"] / r["sequential_makespan"] for r in planned
+                                     if r["objects"] == n]) for n in counts],
+                    marker="o", color=line.get_color(), label=config)
+    queries.plot(counts, [n * 2 ** (n - 1) for n in counts], color="grey", linestyle=":",
+                 label="n 2^(n-1)")
+    times.set_yscale("log")
+    times.set_xlabel("objects")
+    times.set_ylabel("seconds (median over scenes), log scale")
+    times.legend(fontsize=6)
+    queries.set_yscale("log")
+    queries.set_xlabel("objects")
+    queries.set_ylabel("object queries planned (median)")
+    queries.legend(fontsize=8)
+    ratios.set_xlabel("objects")
+    ratios.set_ylabel("parallel / sequential makespan (median)")
+    ratios.set_ylim(0, 1.05)
+    ratios.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "scaling.png"), dpi=90)
+    plt.close(fig)
+
+
 def main():
     folder = sys.argv[1]
     if os.path.exists(os.path.join(folder, "results.json")):
@@ -80,7 +132,9 @@ def main():
             plot_ompl(json.load(f), folder)
     if os.path.exists(os.path.join(folder, "pipeline.json")):
         with open(os.path.join(folder, "pipeline.json")) as f:
-            plot_pipeline(json.load(f), folder)
+            records = json.load(f)
+        plot_pipeline([r for r in records if "seconds" in r], folder)
+        plot_scaling(records, folder)
 
 
 if __name__ == "__main__":

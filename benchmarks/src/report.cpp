@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include <ompl/config.h>
 
@@ -170,6 +171,64 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   return text;
 }
 
+namespace {
+
+/// The generated scenes of a pipeline suite by size: the time per stage, the object queries
+/// against the sequencer's bound n 2^(n-1), the makespans and their ratio; then the median ratio
+/// per configuration. Nothing when the suite has no generated scenes.
+void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
+  std::map<std::tuple<int, int, std::string>, std::vector<const nlohmann::json*>> groups;
+  std::map<std::string, std::vector<double>> ratios;
+  for (const auto& r : records) {
+    if (!r.contains("objects")) continue;
+    groups[{r.at("objects").get<int>(), r.at("arms").get<int>(), r.at("config").get<std::string>()}]
+        .push_back(&r);
+    if (r.at("success").get<bool>() && r.at("sequential_makespan").get<double>() > 0)
+      ratios[r.at("config").get<std::string>()].push_back(
+          r.at("makespan").get<double>() / r.at("sequential_makespan").get<double>());
+  }
+  if (groups.empty()) return;
+  md << "\n## Scaling: generated scenes\n\n"
+     << "Medians over the scenes (and runs) of each size; times of the runs that reached a plan or "
+        "a verdict. 'planned' counts valid plans; the others found no plan (see pipeline.json for "
+        "why) or the generator gave up.\n\n"
+     << "| objects | arms | config | planned | total (s) | sequencing (s) | arm planning (s) | "
+        "parallelization (s) | object queries | n 2^(n-1) | makespan (s) | sequential (s) | "
+        "ratio |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const auto& [key, runs] : groups) {
+    std::vector<double> total, seq, arm, par, queries, makespan, sequential, ratio;
+    int ok = 0;
+    double bound = 0.0;
+    for (const auto* r : runs) {
+      bound = r->at("object_query_bound").get<double>();
+      if (!r->contains("seconds")) continue;  // the generator gave up
+      total.push_back(r->at("seconds").get<double>());
+      seq.push_back(r->at("seconds_sequencing").get<double>());
+      arm.push_back(r->at("seconds_arm_planning").get<double>());
+      par.push_back(r->at("seconds_parallelization").get<double>());
+      queries.push_back(r->at("object_queries").get<double>());
+      if (!r->at("success").get<bool>()) continue;
+      ++ok;
+      makespan.push_back(r->at("makespan").get<double>());
+      sequential.push_back(r->at("sequential_makespan").get<double>());
+      ratio.push_back(makespan.back() / sequential.back());
+    }
+    md << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key)
+       << " | " << ok << "/" << runs.size() << " | " << fixed(median(total), 3) << " | "
+       << fixed(median(seq), 3) << " | " << fixed(median(arm), 3) << " | " << fixed(median(par), 3)
+       << " | " << fixed(median(queries), 0) << " | " << fixed(bound, 0) << " | "
+       << fixed(median(makespan), 1) << " | " << fixed(median(sequential), 1) << " | "
+       << fixed(median(ratio), 3) << " |\n";
+  }
+  md << "\nMedian ratio of parallel to sequential makespan over the generated scenes with a plan:";
+  for (const auto& [config, values] : ratios)
+    md << " " << config << " " << fixed(median(values), 3) << " (" << values.size() << " plans);";
+  md << "\n";
+}
+
+}  // namespace
+
 std::string writePipelineReport(const std::string& suite, const nlohmann::json& records,
                                 const std::string& dir) {
   std::ostringstream csv;
@@ -222,6 +281,7 @@ std::string writePipelineReport(const std::string& suite, const nlohmann::json& 
     int ok = 0;
     for (const auto* r : runs) {
       ok += r->at("success").get<bool>();
+      if (!r->contains("seconds")) continue;  // a generated scene the generator gave up on
       total.push_back(r->at("seconds").get<double>());
       seq.push_back(r->at("seconds_sequencing").get<double>());
       arm.push_back(r->at("seconds_arm_planning").get<double>());
@@ -242,6 +302,7 @@ std::string writePipelineReport(const std::string& suite, const nlohmann::json& 
        << fixed(m / s, 3) << " | " << fixed(median(handoffs), 0) << " | " << fixed(median(swaps), 0)
        << " |\n";
   }
+  writeScalingTable(records, md);
   const std::string text = md.str();
   writeFile(fs::path(dir) / "report.md", text);
   writeFile(fs::path(dir) / "pipeline.json", records.dump(1));

@@ -71,6 +71,37 @@ QuerySpec readQuery(const YamlReader& reader, const YAML::Node& node) {
   return q;
 }
 
+std::vector<int> counts(const YamlReader& reader, const YAML::Node& node, const std::string& what,
+                        int lo, int hi) {
+  reader.expectSequence(node, what);
+  std::vector<int> out;
+  for (std::size_t i = 0; i < node.size(); ++i)
+    out.push_back(static_cast<int>(
+        reader.integerInRange(node[i], what + " element " + std::to_string(i), lo, hi)));
+  if (out.empty()) reader.fail(node, what + " must list at least one count");
+  return out;
+}
+
+GeneratedScenes readGenerated(const YamlReader& reader, const YAML::Node& node) {
+  reader.expectMapping(
+      node, "generated",
+      {"objects", "arms", "scenes", "obstacles", "pockets", "grasp_points", "seed"});
+  GeneratedScenes g;
+  g.objects = counts(reader, reader.require(node, "objects", "generated"), "objects", 1, 40);
+  g.arms = counts(reader, reader.require(node, "arms", "generated"), "arms", 1, 4);
+  if (const auto n = node["scenes"])
+    g.scenes = static_cast<int>(reader.integerInRange(n, "scenes (per size)", 1, 1000));
+  if (const auto n = node["obstacles"])
+    g.obstacles = static_cast<int>(reader.integerInRange(n, "obstacles", 0, 40));
+  if (const auto n = node["pockets"])
+    g.pockets = static_cast<int>(reader.integerInRange(n, "pockets", 0, 2));
+  if (const auto n = node["grasp_points"])
+    g.graspPoints = static_cast<int>(reader.integerInRange(n, "grasp_points", 1, 2));
+  if (const auto n = node["seed"])
+    g.seed = static_cast<unsigned>(reader.integerInRange(n, "seed", 1, 0xffffffffLL));
+  return g;
+}
+
 }  // namespace
 
 Suite loadSuite(const std::string& path) {
@@ -79,7 +110,7 @@ Suite loadSuite(const std::string& path) {
   reader.expectMapping(root, "the suite",
                        {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify",
                         "first_solution", "planners", "queries", "random_worlds",
-                        "random_arm_queries", "omplapp", "scenes", "configs"});
+                        "random_arm_queries", "omplapp", "scenes", "generated", "configs"});
   Suite suite;
   suite.file = path;
   suite.name = reader.string(reader.require(root, "name", "the suite"), "suite name");
@@ -92,8 +123,10 @@ Suite loadSuite(const std::string& path) {
     reader.fail(root["kind"], "suite kind must be ompl or pipeline, found '" + kind + "'");
   if (const auto n = root["runs"])
     suite.runs = static_cast<int>(reader.integerInRange(n, "runs", 1, 100000));
-  if (const auto n = root["time_limit"])
+  if (const auto n = root["time_limit"]) {
     suite.timeLimit = reader.positiveNumber(n, "time_limit (seconds per run)");
+    suite.timeLimitGiven = true;
+  }
   if (const auto n = root["memory_limit"])
     suite.memoryLimit = reader.positiveNumber(n, "memory_limit (MB)");
   if (const auto n = root["seed"])
@@ -142,7 +175,10 @@ Suite loadSuite(const std::string& path) {
         suite.randomArmQueries.empty())
       reader.fail(root, "the suite has no queries, random_worlds or omplapp problems");
   } else {
-    suite.scenes = strings(reader, reader.require(root, "scenes", "a pipeline suite"), "scenes");
+    if (root["scenes"]) suite.scenes = strings(reader, root["scenes"], "scenes");
+    if (const auto n = root["generated"]) suite.generated = readGenerated(reader, n);
+    if (suite.scenes.empty() && !suite.generated)
+      reader.fail(root, "a pipeline suite needs 'scenes' (files) or 'generated' (scene sizes)");
     const YAML::Node configs = reader.require(root, "configs", "a pipeline suite");
     reader.expectSequence(configs, "configs");
     for (const auto& c : configs) {

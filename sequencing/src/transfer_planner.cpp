@@ -208,7 +208,9 @@ class TransferPlanner::Builder {
       return false;
     const auto& a = configsAt(from, s);
     const auto& b = configsAt(to, s);
-    return a && b && !geometry_.armsCollide(giver.arm, a->front(), receiver.arm, b->front());
+    // Both hold at once, and the giver can go home past the receiver holding.
+    return a && b && !geometry_.armsCollide(giver.arm, a->front(), receiver.arm, b->front()) &&
+           !geometry_.armsCollide(giver.arm, rest_[giver.arm], receiver.arm, b->front());
   }
 
   /// The latest sample of `current` from which another grasp takes over and stays valid past its
@@ -267,6 +269,14 @@ class TransferPlanner::Builder {
     ob::ScopedState<> start(si), goal(si);
     setArmConfig(start.get(), current_[arm]);
     setArmConfig(goal.get(), target);
+    // An end that collides with another arm where it stands: no query can help.
+    for (const bool atGoal : {false, true}) {
+      if (const int hit = geometry_.firstArmHit(arm, atGoal ? target : current_[arm], current_);
+          hit >= 0)
+        return fail("no transit path for " + scene_.arms[arm].name + " while moving " + name() +
+                    ": its " + (atGoal ? "goal" : "start") + " configuration collides with " +
+                    scene_.arms[hit].name);
+    }
     ++out_.armQueries;
     const auto outcome = planners::solvePathQuery(
         si, start.get(), goal.get(), owner_.config_.planning.armPlanner,

@@ -2,9 +2,11 @@
 // Planner Arena database built by ompl_benchmark_statistics, reports, shards).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -28,6 +30,13 @@ std::string writeSuite(const std::string& text) {
   return path;
 }
 
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 nlohmann::json readJson(const fs::path& path) {
   std::ifstream in(path);
   return nlohmann::json::parse(in);
@@ -49,7 +58,8 @@ std::string python(const std::string& code) {
 }
 
 TEST(BenchSuite, LoadsTheShippedSuites) {
-  for (const char* name : {"object_queries", "arm_queries", "infeasible_queries", "pipeline"}) {
+  for (const char* name :
+       {"object_queries", "arm_queries", "infeasible_queries", "pipeline", "scaling"}) {
     const Suite suite =
         loadSuite(test::sourcePath(std::string("benchmarks/suites/") + name + ".yaml"));
     EXPECT_EQ(suite.name, name);
@@ -238,6 +248,52 @@ TEST(BenchCommand, PipelineSuiteWritesJsonAndCsvOfValidatedPlans) {
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 4);
   EXPECT_NE(header.find("seconds_arm_planning"), std::string::npos);
+}
+
+TEST(BenchCommand, ScalingSuiteReportsQueriesAgainstTheBoundAndTheRatio) {
+  const std::string out = test::temporaryDirectory() + "/scaling";
+  const auto result =
+      test::runMamp("bench " + test::sourcePath("tests/data/bench/tiny_scaling.yaml") + " -o " +
+                    out + " -q --no-plots");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const auto records = readJson(fs::path(out) / "pipeline.json");
+  ASSERT_EQ(records.size(), 2u);  // objects 2 and 3, 2 arms, 1 scene each, 1 configuration
+  std::set<int> objects;
+  for (const auto& r : records) {
+    objects.insert(r["objects"].get<int>());
+    EXPECT_EQ(r["arms"].get<int>(), 2);
+    const int n = r["objects"].get<int>();
+    EXPECT_DOUBLE_EQ(r["object_query_bound"].get<double>(), n * std::ldexp(1.0, n - 1));
+    EXPECT_NE(r["generator"].get<std::string>().find("mamp generate --seed"), std::string::npos);
+    if (r["success"].get<bool>()) {
+      EXPECT_LE(r["object_queries"].get<double>(), r["object_query_bound"].get<double>());
+      EXPECT_LE(r["makespan"].get<double>(), r["sequential_makespan"].get<double>());
+    }
+  }
+  EXPECT_EQ(objects, (std::set<int>{2, 3}));
+  const std::string report = readText(fs::path(out) / "report.md");
+  EXPECT_NE(report.find("## Scaling: generated scenes"), std::string::npos) << report;
+  EXPECT_NE(report.find("| n 2^(n-1) |"), std::string::npos);
+  EXPECT_NE(report.find("Median ratio of parallel to sequential makespan"), std::string::npos);
+}
+
+TEST(BenchSuite, GeneratedScenesAreCheckedAtTheirPlace) {
+  const auto expectError = [](const std::string& text, int line, const std::string& words) {
+    try {
+      loadSuite(writeSuite(text));
+      ADD_FAILURE() << "no error for:\n" << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  expectError("name: x\nkind: pipeline\nconfigs: []\n", 1, "needs 'scenes' (files) or 'generated'");
+  expectError("name: x\nkind: pipeline\ngenerated: {objects: [2, 41], arms: [2]}\nconfigs: []\n", 3,
+              "objects element 1");
+  expectError("name: x\nkind: pipeline\ngenerated: {objects: [2], arms: []}\nconfigs: []\n", 3,
+              "at least one");
+  expectError("name: x\nkind: pipeline\ngenerated: {objects: [2], arms: [2], sizes: 3}\n", 3,
+              "unknown key 'sizes'");
 }
 
 }  // namespace

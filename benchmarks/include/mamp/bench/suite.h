@@ -55,6 +55,18 @@ struct PipelineSetup {
   std::string configFile;
 };
 
+/// Generated scenes for a pipeline suite (mamp generate's generator): `scenes` per pair of an
+/// object count and an arm count, seeded from `seed`; a quarter of the objects take two arms.
+struct GeneratedScenes {
+  std::vector<int> objects;
+  std::vector<int> arms;
+  int scenes = 1;
+  int obstacles = 2;
+  int pockets = 1;
+  int graspPoints = 2;
+  unsigned seed = 1;
+};
+
 struct Suite {
   enum class Kind { Ompl, Pipeline };
 
@@ -71,9 +83,11 @@ struct Suite {
   std::vector<QuerySpec> queries;
   RandomWorlds randomWorlds;
   std::vector<RandomArmQueries> randomArmQueries;
-  std::vector<std::string> omplapp;   // problem .cfg names, looked up in --omplapp DIR
-  std::vector<std::string> scenes;    // pipeline suite
-  std::vector<PipelineSetup> setups;  // pipeline suite
+  std::vector<std::string> omplapp;          // problem .cfg names, looked up in --omplapp DIR
+  std::vector<std::string> scenes;           // pipeline suite
+  std::optional<GeneratedScenes> generated;  // pipeline suite, beside or instead of `scenes`
+  std::vector<PipelineSetup> setups;         // pipeline suite
+  bool timeLimitGiven = false;  // pipeline suites apply time_limit only when the file gives it
 };
 
 /// Reads a suite; every problem is an InputError at its place in the file.
