@@ -1,18 +1,24 @@
 # mamp_core: geometry, the scene model and its loader, kinematics, collision, preliminary checks,
 # and the OMPL state spaces and validity checkers every planner shares.
-add_library(mamp_core
+add_library(mamp_core SHARED
   src/arm_kinematics.cpp
   src/arm_space.cpp
+  src/c_obstacles.cpp
+  src/collinear_vertices.cpp
   src/collision.cpp
+  src/convex_geometry.cpp
   src/convex_decomposition.cpp
+  src/decimal_grid.cpp
   src/exact_geometry.cpp
   src/goal_edit.cpp
   src/grasping.cpp
+  src/hole_splitting.cpp
   src/input_error.cpp
   src/object_space.cpp
   src/planning_spaces.cpp
   src/polygon.cpp
   src/preliminary_checks.cpp
+  src/region_union.cpp
   src/occupancy_bitmap.cpp
   src/output_file.cpp
   src/scene.cpp
@@ -23,7 +29,7 @@ add_library(mamp_core
   src/swept_motion_validator.cpp
   src/yaml_reader.cpp
 )
-target_include_directories(mamp_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+mamp_shared_library(mamp_core core)
 target_link_libraries(mamp_core
   PUBLIC Eigen3::Eigen mamp::ompl yaml-cpp
   PRIVATE fcl ccd Boost::boost)

@@ -1,6 +1,6 @@
 # mamp_sequencing: manipulation sequencing, arm planning (transfers), schedules and the pipeline,
 # the plan model, its file format (mamp-plan/1) and the plan validator.
-add_library(mamp_sequencing
+add_library(mamp_sequencing SHARED
   src/manipulation_path.cpp
   src/manipulation_sequencer.cpp
   src/motion_parallelizer.cpp
@@ -19,8 +19,8 @@ add_library(mamp_sequencing
   src/validation/validation_context.cpp
   src/validation/violation_log.cpp
 )
-target_include_directories(mamp_sequencing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+mamp_shared_library(mamp_sequencing sequencing)
+target_include_directories(mamp_sequencing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mamp_sequencing
   PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json)
 mamp_set_warnings(mamp_sequencing)

@@ -57,10 +57,16 @@ class PlanCommand : public Command {
       return kCheckFailed;
     }
     printCounts(result);
-    if (result.outcome == PipelineResult::Outcome::NoPlan) {
-      std::cout << "no plan: every manipulation sequence fails\n";
+    if (result.outcome == PipelineResult::Outcome::NoPlanExists ||
+        result.outcome == PipelineResult::Outcome::NoPlanFound) {
+      const bool exists = result.outcome == PipelineResult::Outcome::NoPlanExists;
+      std::cout << (exists ? "no plan exists: every manipulation sequence fails at a step proved "
+                             "infeasible\n"
+                           : "no plan found: every manipulation sequence fails, but not every "
+                             "failure is proved (a plan may exist)\n");
       for (const auto& r : result.rejections) {
-        std::cout << "  " << r.sequences << (r.sequences == 1 ? " sequence " : " sequences ");
+        std::cout << "  " << (r.proved ? "[proved]    " : "[not found] ") << r.sequences
+                  << (r.sequences == 1 ? " sequence " : " sequences ");
         if (!r.suffix.empty()) {
           std::cout << "ending ";
           for (std::size_t i = 0; i < r.suffix.size(); ++i)
@@ -70,7 +76,7 @@ class PlanCommand : public Command {
         std::cout << "fail at " << toString(r.stage) << ": "
                   << pipeline.describeStep(r.object, r.atGoal) << ": " << r.reason << "\n";
       }
-      return kNoPlan;
+      return exists ? kNoPlan : kNoPlanFound;
     }
 
     const Plan& plan = *result.plan;
@@ -112,12 +118,13 @@ class PlanCommand : public Command {
               << std::setprecision(2) << ", " << plan.frames.size() << " frames\n";
 
     const ValidationReport& report = result.validation;  // the pipeline validated its plan
-    if (!output_.empty()) {
+    if (!output_.empty() && report.valid()) {  // an invalid plan is never written
       writePlan(plan, scene, output_);
       std::cout << "wrote       " << output_ << "\n";
     }
     if (!report.valid()) {
-      std::cout << "the plan FAILS validation (a bug in mamp; please report it): "
+      std::cout << "the plan FAILS validation (a bug in mamp; please report it), so it is not "
+                   "written: "
                 << report.summary() << "\n";
       for (std::size_t i = 0; i < std::min<std::size_t>(20, report.violations.size()); ++i)
         std::cout << "  " << formatViolation(report.violations[i]) << "\n";

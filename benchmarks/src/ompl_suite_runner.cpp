@@ -1,12 +1,17 @@
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include "mamp/bench/suite_runner.h"
 #include "mamp/core/input_error.h"
+#include "mamp/planners/path_check.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
 #include "progress_bar.h"
@@ -37,11 +42,26 @@ double number(const ot::Benchmark::RunProperties& run, const std::string& key) {
   }
 }
 
+/// Every path a planner returns is checked as solvePathQuery checks it (planners/path_check.h).
+void recordPathCheck(const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+  const auto& pdef = planner->getProblemDefinition();
+  const auto* goal = dynamic_cast<const ob::GoalState*>(pdef->getGoal().get());
+  const bool accepted =
+      pdef->hasExactSolution() && goal && pdef->getStartStateCount() > 0 &&
+      !planners::pathProblem(*planner->getSpaceInformation(), pdef->getSolutionPath().get(),
+                             pdef->getStartState(0), goal->getState());
+  run["path accepted BOOLEAN"] = accepted ? "1" : "0";
+}
+
 RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   RunRecord r;
   // OMPL counts approximate solutions as solved; only exact ones are solutions here.
   const int status = static_cast<int>(number(run, "status ENUM"));
-  r.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
+  // Only paths that pass the check of planners/path_check.h count (a plugin's planner may lie).
+  const bool rejected = status == ob::PlannerStatus::EXACT_SOLUTION &&
+                        !(number(run, "correct solution BOOLEAN") > 0.5 &&
+                          number(run, "path accepted BOOLEAN") > 0.5);
+  r.solved = status == ob::PlannerStatus::EXACT_SOLUTION && !rejected;
   r.provedInfeasible = number(run, "proved infeasible BOOLEAN") > 0.5;
   r.seconds = number(run, "time REAL");
   r.length = r.solved ? number(run, "solution length REAL") : 0.0;
@@ -50,10 +70,52 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
   r.graph = run.count("expanded cells INTEGER") ? number(run, "expanded cells INTEGER")
                                                 : number(run, "graph states INTEGER");
   r.potentialSeconds = number(run, "nf1 time REAL");
-  r.status = r.provedInfeasible
-                 ? "proved infeasible"
+  r.cspaceSeconds = number(run, "cspace time REAL");
+  r.notFoundAtResolution = number(run, "not found at resolution BOOLEAN") > 0.5;
+  r.status = r.provedInfeasible ? "proved infeasible"
+             : rejected         ? "rejected path"
+             : r.notFoundAtResolution
+                 ? "not found at this resolution"
                  : ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(status)).asString();
   return r;
+}
+
+/// The suite's objective on the query's space, or nullptr for the planners' own defaults.
+ob::OptimizationObjectivePtr objectiveFor(const Suite& suite, const ob::SpaceInformationPtr& si) {
+  ob::OptimizationObjectivePtr objective;
+  if (suite.objective == "length")
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  else if (suite.objective == "mechanical_work")
+    objective = std::make_shared<ob::MechanicalWorkOptimizationObjective>(si);
+  else if (suite.objective == "max_min_clearance")
+    objective = std::make_shared<ob::MaximizeMinClearanceObjective>(si);
+  else if (!suite.objective.empty())
+    throw InputError(suite.file, 0, 0, "unknown objective '" + suite.objective + "'");
+  if (objective && suite.objectiveThreshold)
+    objective->setCostThreshold(ob::Cost(*suite.objectiveThreshold));
+  if (!objective && suite.firstSolution) {
+    // A plain path-length objective whose threshold any path meets: anytime planners stop at
+    // their first solution instead of spending the whole time limit improving it.
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
+  }
+  return objective;
+}
+
+std::string describeObjective(const Suite& suite) {
+  std::ostringstream threshold;
+  if (suite.objectiveThreshold)
+    threshold << *suite.objectiveThreshold;
+  else
+    threshold << "OMPL's default";
+  if (!suite.objective.empty())
+    return "objective " + suite.objective + ", cost threshold " + threshold.str() +
+           " (anytime planners run until they reach it or the time limit)";
+  if (suite.firstSolution)
+    return "first solution (path length with cost threshold infinity; BIT*'s "
+           "stop_on_each_solution_improvement)";
+  return "no objective: each planner's default, as OMPL.app's benchmark sets none (planners "
+         "that optimise path length then run until the time limit)";
 }
 
 }  // namespace
@@ -93,6 +155,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   results.kind = "ompl";
   results.runs = runs;
   results.timeLimit = timeLimit;
+  results.memoryLimit = suite.memoryLimit;
+  results.objective = describeObjective(suite);
   results.seed = suite.seed;
   if (options.shardCount > 1)
     results.shard =
@@ -104,19 +168,20 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   for (std::size_t index : mine) {
     BenchQuery& query = queries[index];
     og::SimpleSetup setup(query.si);
-    setup.setStartAndGoalStates(*query.start, *query.goal);
-    if (suite.firstSolution) {
-      // A plain path-length objective whose threshold any path meets: anytime planners stop at
-      // their first solution instead of spending the whole time limit improving it.
-      auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(query.si);
-      objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
-      setup.setOptimizationObjective(objective);
-    }
+    setup.setStartAndGoalStates(*query.start, *query.goal, query.goalThreshold);
+    if (auto objective = objectiveFor(suite, query.si)) setup.setOptimizationObjective(objective);
     ot::Benchmark benchmark(setup, query.experiment);
     std::vector<ob::PlannerPtr> planners;
     std::vector<std::string> unsupported(suite.planners.size());
     for (std::size_t i = 0; i < suite.planners.size(); ++i) {
       const auto& p = suite.planners[i];
+      if (!p.notRun.empty()) {
+        unsupported[i] = p.notRun;
+        planners.push_back(nullptr);
+        for (std::size_t r = 0; r < static_cast<std::size_t>(runs); ++r)
+          progress.step(query.experiment);
+        continue;
+      }
       // Some planners refuse some spaces at setup (BIT*'s informed sampler wants RealVector, SE(2)
       // or SE(3), not an arm's SO(2) joints): such a planner is reported, not run.
       try {
@@ -134,7 +199,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       }
       ob::PlannerPtr planner = planners::createPlanner(p.spec, query.si);
       planner->setName(plannerName(p.label));
-      if (suite.firstSolution && planner->params().hasParam("stop_on_each_solution_improvement"))
+      if (suite.firstSolution && suite.objective.empty() &&
+          planner->params().hasParam("stop_on_each_solution_improvement"))
         planner->params().setParam("stop_on_each_solution_improvement", "1");
       benchmark.addPlanner(planner);
       planners.push_back(planner);
@@ -143,11 +209,19 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
       progress.step(query.experiment + " " + planner->getName());
     });
     benchmark.setPostRunEvent([](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
+      recordPathCheck(planner, run);
       if (const auto* pf = dynamic_cast<const planners::PotentialField*>(planner.get())) {
-        run["expanded cells INTEGER"] = std::to_string(pf->expandedCells());
-        run["nf1 time REAL"] = std::to_string(pf->potentialSeconds());
-        run["validity checks INTEGER"] = std::to_string(pf->validityChecks());
+        const auto& c = pf->counts();
+        run["expanded cells INTEGER"] = std::to_string(c.expanded);
+        run["nf1 time REAL"] = std::to_string(c.potentialSeconds);
+        run["cspace time REAL"] = std::to_string(c.cspaceSeconds);
+        run["validity checks INTEGER"] = std::to_string(c.validityChecks);
+        run["free moves INTEGER"] = std::to_string(c.freeMoves);
+        run["split cells INTEGER"] = std::to_string(c.splits);
+        run["cspace layers reused INTEGER"] = std::to_string(c.layersReused);
         run["proved infeasible BOOLEAN"] = pf->provedInfeasible() ? "1" : "0";
+        run["not found at resolution BOOLEAN"] =
+            pf->answer() == planners::PotentialFieldAnswer::NotFoundAtResolution ? "1" : "0";
       }
     });
     ot::Benchmark::Request request(timeLimit, suite.memoryLimit, static_cast<unsigned>(runs), 0.05,

@@ -69,7 +69,7 @@ void reseed(unsigned seed) {
 struct SceneOutcome {
   bool generated = false;
   std::string generatorFailure;
-  std::string planned;  // planned | no plan | check failed | internal error
+  std::string planned;  // planned | no plan exists | no plan found | check failed | internal error
   std::string failure;  // the stage and reason when not planned
   int plans = 0;        // plans written and validated (one per strategy when planned)
   int invalidPlans = 0;
@@ -103,8 +103,10 @@ SceneOutcome checkScene(const SceneGeneratorOptions& options, double timeLimit,
       out.problems.push_back("a generated scene failed the preliminary checks");
       return out;
     }
-    if (result.outcome == PipelineResult::Outcome::NoPlan) {
-      out.planned = "no plan";
+    if (result.outcome == PipelineResult::Outcome::NoPlanExists ||
+        result.outcome == PipelineResult::Outcome::NoPlanFound) {
+      out.planned = result.outcome == PipelineResult::Outcome::NoPlanExists ? "no plan exists"
+                                                                            : "no plan found";
       const Rejection& last = result.rejections.back();
       out.failure = std::string(toString(last.stage)) + ": " + last.reason;
       return out;
@@ -172,8 +174,8 @@ TEST_P(GeneratedScenes, EveryPlanValidates) {
 
 INSTANTIATE_TEST_SUITE_P(Shards, GeneratedScenes, ::testing::Range(0, 10));
 
-// The same properties through the mamp program: exit codes 0, 1 (no plan found) only, and the
-// plan it writes passes `mamp validate`.
+// The same properties through the mamp program: exit codes 0, 1 (no plan exists) or 5 (no plan
+// found) only, and the plan it writes passes `mamp validate`.
 TEST(GeneratedScenesThroughTheProgram, ExitCodesAreNeverInvalidPlanOrInternalError) {
   const std::string dir = test::temporaryDirectory();
   for (const std::uint64_t seed : {3u, 17u, 42u}) {
@@ -191,7 +193,7 @@ TEST(GeneratedScenesThroughTheProgram, ExitCodesAreNeverInvalidPlanOrInternalErr
       const std::string plan = dir + "/plan" + std::to_string(seed) + strategy + ".json";
       const auto planned =
           test::runMamp("plan " + sceneFile + " --config " + config + " -o " + plan);
-      EXPECT_TRUE(planned.exitCode == 0 || planned.exitCode == 1)
+      EXPECT_TRUE(planned.exitCode == 0 || planned.exitCode == 1 || planned.exitCode == 5)
           << "seed " << seed << " " << strategy << ": exit " << planned.exitCode << "\n"
           << planned.output;
       if (planned.exitCode != 0) continue;

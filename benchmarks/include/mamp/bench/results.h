@@ -13,13 +13,16 @@ namespace mamp::bench {
 
 struct RunRecord {
   bool solved = false;
-  bool provedInfeasible = false;  // PotentialField exhausted the reachable grid
+  bool provedInfeasible = false;  // PotentialField proved that no path exists
   double seconds = 0.0;
   double length = 0.0;            // raw path length, when solved
   double simplifiedLength = 0.0;  // after OMPL's simplification, when solved
   double graph = 0.0;             // planner graph states; PotentialField: expanded cells
   double potentialSeconds = 0.0;  // PotentialField: time building the potential (NF1)
   std::string status;
+  /// PotentialField: neither solved nor proved within its time or refinement limit.
+  bool notFoundAtResolution = false;
+  double cspaceSeconds = 0.0;  // PotentialField: building its certified C-space
 };
 
 struct PlannerResults {
@@ -42,6 +45,8 @@ struct SuiteResults {
   std::string kind;  // "ompl"
   int runs = 0;
   double timeLimit = 0.0;
+  double memoryLimit = 0.0;  // MB per run (OMPL's Benchmark stops a planner past it)
+  std::string objective;     // how runs end: first solution, an objective, or the defaults
   unsigned seed = 0;
   std::string shard;  // "k/N", or "" for the whole suite
   std::vector<QueryResults> queries;
@@ -54,12 +59,14 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& json);
 struct PlannerSummary {
   double successRate = 0.0;
   double provedInfeasibleRate = 0.0;
+  double notFoundAtResolutionRate = 0.0;
   double medianSeconds = 0.0;
   double p90Seconds = 0.0;
   double medianLength = 0.0;  // over solved runs (NaN if none)
   double medianSimplifiedLength = 0.0;
   double medianGraph = 0.0;
   double medianPotentialSeconds = 0.0;
+  double medianCSpaceSeconds = 0.0;
 };
 
 PlannerSummary summarize(const PlannerResults& results);
