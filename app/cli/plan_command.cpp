@@ -118,7 +118,7 @@ class PlanCommand : public Command {
               << std::setprecision(2) << ", " << plan.frames.size() << " frames\n";
 
     const ValidationReport& report = result.validation;  // the pipeline validated its plan
-    if (!output_.empty() && report.valid()) {  // an invalid plan is never written
+    if (!output_.empty() && report.valid()) {            // an invalid plan is never written
       writePlan(plan, scene, output_);
       std::cout << "wrote       " << output_ << "\n";
     }
