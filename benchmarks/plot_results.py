@@ -93,7 +93,10 @@ def plot_scaling(records, folder):
     for config in configs:
         mine = [r for r in records if r["config"] == config]
         def at(n, key):
-            return median([r[key] for r in mine if r["objects"] == n])
+            # Only a run with a plan parallelizes: the others would count as 0 s.
+            runs = [r for r in mine if r["objects"] == n and
+                    (r["success"] or key != "seconds_parallelization")]
+            return median([r[key] for r in runs])
         line, = times.plot(counts, [at(n, "seconds") for n in counts], marker="o",
                            label="%s total" % config)
         for key, style in (("seconds_sequencing", "--"), ("seconds_arm_planning", ":"),

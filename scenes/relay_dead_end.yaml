@@ -5,9 +5,6 @@
 # points, so the handoffs happen in the air: ARM_2 takes the far point while ARM_1 still holds the
 # near one. Listed mouth first so that the depth-first sequencer finds the order at once.
 # (tests/data/scenes/relay_dead_end_one_grasp.yaml: the same with one grasp point per box.)
-# The goals are 0.3 apart: plan with configs/pf.yaml (pf on a 128 x 128 x 64 object grid); pf's
-# default 64 x 64 x 32 grid refines for seconds per query here (6 s CPU against 0.4 s), and under
-# load runs out of the 10 s per query: 'no plan found', exit 5.
 name: relay_dead_end
 workspace: {min: [0, 0], max: [24, 12]}
 obstacles:

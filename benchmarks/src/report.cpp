@@ -201,8 +201,8 @@ void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
   if (groups.empty()) return;
   md << "\n## Scaling: generated scenes\n\n"
      << "Medians over the scenes (and runs) of each size; times of the runs that reached a plan or "
-        "a verdict. 'planned' counts valid plans; the others found no plan (see pipeline.json for "
-        "why) or the generator gave up.\n\n"
+        "a verdict (parallelization: of the runs with a plan). 'planned' counts valid plans; the "
+        "others found no plan (see pipeline.json for why) or the generator gave up.\n\n"
      << "| objects | arms | config | planned | total (s) | sequencing (s) | arm planning (s) | "
         "parallelization (s) | object queries | n 2^(n-1) | makespan (s) | sequential (s) | "
         "ratio |\n"
@@ -217,10 +217,11 @@ void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
       total.push_back(r->at("seconds").get<double>());
       seq.push_back(r->at("seconds_sequencing").get<double>());
       arm.push_back(r->at("seconds_arm_planning").get<double>());
-      par.push_back(r->at("seconds_parallelization").get<double>());
       queries.push_back(r->at("object_queries").get<double>());
       if (!r->at("success").get<bool>()) continue;
       ++ok;
+      // Only a run with a plan parallelizes: a run without one would count as 0 s.
+      par.push_back(r->at("seconds_parallelization").get<double>());
       makespan.push_back(r->at("makespan").get<double>());
       sequential.push_back(r->at("sequential_makespan").get<double>());
       ratio.push_back(makespan.back() / sequential.back());

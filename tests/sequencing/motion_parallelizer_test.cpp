@@ -23,12 +23,6 @@ struct PlannedRun {
 PlannedRun planScene(const std::string& file, const std::string& parallelizer = "best",
                      bool parallelize = true) {
   PipelineConfig config;
-  // The dead-end relay's goals are 0.3 apart: pf's default 64 x 64 x 32 grid needs seconds of
-  // refinement there, so these scenes get configs/pf.yaml's object grid (under a second).
-  if (file.find("relay_dead_end") != std::string::npos) {
-    config.planning.objectPlanner.set("position_cells", "128");
-    config.planning.objectPlanner.set("theta_cells", "64");
-  }
   config.parallelize = parallelize;
   config.parallelizer = parallelizer;
   const std::string path = file.find('/') == std::string::npos ? "scenes/" + file : file;

@@ -5,9 +5,6 @@
 # point, so two arms cannot hold it at once: every handoff puts the box down. Listed
 # mouth first so that the depth-first sequencer finds the order at once.
 # (scenes/relay_dead_end.yaml: the same with two grasp points per box, handed in the air.)
-# The goals are 0.3 apart: plan with configs/pf.yaml (pf on a 128 x 128 x 64 object grid); pf's
-# default 64 x 64 x 32 grid refines for seconds per query here (6 s CPU against 0.4 s), and under
-# load runs out of the 10 s per query: 'no plan found', exit 5.
 name: relay_dead_end_one_grasp
 workspace: {min: [0, 0], max: [24, 12]}
 obstacles:
