@@ -68,7 +68,9 @@ TEST(MotionParallelizer, BothOverlapStrategiesGiveValidShorterPlans) {
   for (const char* strategy : {"backward", "forward"}) {
     const PlannedRun run = planScene("koga1992.yaml", strategy);
     ASSERT_NO_FATAL_FAILURE(expectValid(run)) << strategy;
-    EXPECT_EQ(run.result.parallelization->strategy, strategy);
+    // "forward" may keep its variant "forward, arms moved early"; never a fallback.
+    EXPECT_EQ(run.result.parallelization->strategy.rfind(strategy, 0), 0u)
+        << run.result.parallelization->strategy;
     EXPECT_LT(run.result.makespan, run.result.sequentialMakespan) << strategy;
   }
 }
