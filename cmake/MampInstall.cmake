@@ -10,7 +10,7 @@ include(CMakePackageConfigHelpers)
 set(mamp_public_headers_core
   aabb.h arm_kinematics.h capsule.h collision.h grasping.h ignored_values.h input_error.h math.h
   object_space.h planning_spaces.h polygon.h preliminary_checks.h rigid_body_workspace.h scene.h
-  scene_geometry.h scene_loader.h yaml_reader.h)
+  scene_generator.h scene_geometry.h scene_loader.h yaml_reader.h)
 set(mamp_public_headers_planners
   cell_validity.h grid_potential.h path_check.h path_query.h planner_registry.h planner_spec.h
   planning_config.h plugin_loader.h potential_field.h state_grid.h)

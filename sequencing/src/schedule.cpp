@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -36,7 +37,7 @@ void Schedule::appendSequentially(const ObjectTransfer& transfer) {
       t += item.motion->duration();
       for (auto& e : pending) events_.push_back({std::move(e), id, false});
       pending.clear();
-    } else if (item.event && item.event->type == EventType::Release && !motions_.empty()) {
+    } else if (item.event && item.event->endsMotion && !motions_.empty()) {
       events_.push_back({*item.event, motions_.back().id, true});
     } else if (item.event) {
       pending.push_back(*item.event);
@@ -130,19 +131,29 @@ bool ScheduleTimeline::objectMovesAt(int object, double t) const {
   return latest && t <= latest->end();
 }
 
+void ScheduleTimeline::posesAt(double t, WorldState& state) const {
+  state.arms.resize(scene_->arms.size());
+  state.objects.resize(scene_->objects.size());
+  for (std::size_t a = 0; a < state.arms.size(); ++a) state.arms[a] = armAt(static_cast<int>(a), t);
+  for (std::size_t o = 0; o < state.objects.size(); ++o)
+    state.objects[o] = objectAt(static_cast<int>(o), t);
+}
+
 WorldState ScheduleTimeline::stateAt(double t) const {
   WorldState state;
-  for (int a = 0; a < static_cast<int>(scene_->arms.size()); ++a) state.arms.push_back(armAt(a, t));
-  for (int o = 0; o < static_cast<int>(scene_->objects.size()); ++o)
-    state.objects.push_back(objectAt(o, t));
+  posesAt(t, state);
   state.holding.assign(scene_->arms.size(), std::nullopt);
   // Event and frame times come from different sums of the same durations: compare them with a
   // little slack, so that a grasp holds at its own instant and a release only after it.
   constexpr double kSlack = 1e-9;
+  // An event lets go only of its own object: an arm that let go of one object earlier and holds
+  // the next one by now keeps it.
   for (const auto& [when, e] : events_) {
     if (when > t + kSlack) break;
     if (when < t - kSlack)
-      for (int arm : e->fromArms) state.holding[arm].reset();
+      for (int arm : e->fromArms)
+        if (state.holding[arm] && state.holding[arm]->object == e->object)
+          state.holding[arm].reset();
     for (const auto& [arm, hold] : e->holdsTaken) state.holding[arm] = hold;
   }
   return state;
@@ -158,16 +169,27 @@ std::vector<PlanEvent> Schedule::planEvents() const {
 }
 
 double largestDisplacement(const Scene& scene, const WorldState& a, const WorldState& b) {
+  // Bodies that did not move are skipped: most are still most of the time, and this runs for
+  // every span the samplings bisect.
   double largest = 0.0;
   for (std::size_t i = 0; i < scene.arms.size(); ++i) {
+    if (a.arms[i] == b.arms[i]) continue;
     const ArmPose pa = forwardKinematics(scene.arms[i], a.arms[i]);
     const ArmPose pb = forwardKinematics(scene.arms[i], b.arms[i]);
     largest = std::max({largest, (pa.elbow - pb.elbow).norm(), (pa.wrist - pb.wrist).norm()});
   }
-  for (std::size_t i = 0; i < scene.objects.size(); ++i)
-    for (const auto& v : scene.objects[i].polygon.vertices)
-      largest = std::max(
-          largest, (transformPoint(a.objects[i], v) - transformPoint(b.objects[i], v)).norm());
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const Pose2& pa = a.objects[i];
+    const Pose2& pb = b.objects[i];
+    if (pa.x == pb.x && pa.y == pb.y && pa.theta == pb.theta) continue;
+    const double ca = std::cos(pa.theta), sa = std::sin(pa.theta);
+    const double cb = std::cos(pb.theta), sb = std::sin(pb.theta);
+    for (const auto& v : scene.objects[i].polygon.vertices) {
+      const double dx = (cb - ca) * v.x() - (sb - sa) * v.y() + (pb.x - pa.x);
+      const double dy = (sb - sa) * v.x() + (cb - ca) * v.y() + (pb.y - pa.y);
+      largest = std::max(largest, std::hypot(dx, dy));
+    }
+  }
   return largest;
 }
 
@@ -190,7 +212,7 @@ void fillBetween(const Scene& scene, const ScheduleTimeline& schedule, double ma
 
 }  // namespace
 
-std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep) {
+std::vector<double> frameBreaks(const Schedule& schedule) {
   std::vector<double> breaks{0.0, schedule.makespan()};
   for (const auto& m : schedule.motions())
     for (double tau : m.motion.times) breaks.push_back(m.start + tau);
@@ -199,6 +221,23 @@ std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule
   std::vector<double> times;
   for (double t : breaks)
     if (times.empty() || t - times.back() > 1e-9) times.push_back(t);
+  return times;
+}
+
+std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep) {
+  return sampleFrames(scene, schedule, maxStep, -std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::infinity());
+}
+
+std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule, double maxStep,
+                                    double from, double to) {
+  const std::vector<double> all = frameBreaks(schedule);
+  // The breaks around [from, to]: the first at or before `from`, the last at or after `to`.
+  auto first = std::upper_bound(all.begin(), all.end(), from);
+  if (first != all.begin()) --first;
+  auto last = std::lower_bound(all.begin(), all.end(), to);
+  if (last == all.end()) --last;
+  const std::vector<double> times(first, last + 1);
 
   const ScheduleTimeline timeline(schedule);
   std::vector<PlanFrame> frames;
@@ -211,6 +250,19 @@ std::vector<PlanFrame> sampleFrames(const Scene& scene, const Schedule& schedule
     previous = next;
   }
   return frames;
+}
+
+Plan planOf(const Scene& scene, const Schedule& schedule, const std::vector<int>& sequence,
+            double maxStep, double maxJointSpeed) {
+  Plan plan;
+  plan.scene = scene.name;
+  plan.sequence = sequence;
+  plan.maxStep = maxStep;
+  plan.maxJointSpeed = maxJointSpeed;
+  plan.frames = sampleFrames(scene, schedule, maxStep);
+  plan.events = schedule.planEvents();
+  plan.makespan = plan.frames.back().t;
+  return plan;
 }
 
 }  // namespace mamp::sequencing
