@@ -187,6 +187,29 @@ TEST(Koga1992WithRrtConnect, StillFindsAValidPlan) {
   EXPECT_EQ(p.result.sequence, indices(p.geometry->scene(), {"OBJ_3", "OBJ_1", "OBJ_2"}));
 }
 
+// The worst listing of a dead-end corridor: 28 orders rejected, each by a proof, before the
+// only one that works; the plan relays the boxes and validates.
+TEST(DeadEndListedDeepestFirst, RejectsEveryWrongOrderByProofAndPlans) {
+  Planned p;
+  const PipelineConfig config = configFor("pf");
+  const Scene scene = loadScene(test::sourcePath("tests/data/scenes/dead_end_deepest_first.yaml"));
+  p.geometry = std::make_shared<const SceneGeometry>(
+      scene, planners::resolvedClearance(config.planning, scene.workspace));
+  p.pipeline = std::make_unique<ManipulationPipeline>(p.geometry, config);
+  p.result = p.pipeline->run();
+  ASSERT_NO_FATAL_FAILURE(expectValidPlan(p));
+  EXPECT_EQ(p.result.sequence, indices(scene, {"S1", "S2", "S3", "S4", "S5", "S6", "S7", "S8"}));
+  EXPECT_EQ(p.result.sequencing.objectQueries, 36u);  // 28 rejected steps and the 8 taken
+  EXPECT_EQ(p.result.sequencing.armStageAttempts, 8u);
+  const std::vector<Rejection>& rejected = p.pipeline->sequencer().rejections();
+  EXPECT_EQ(rejected.size(), 28u);
+  for (const Rejection& r : rejected) {
+    EXPECT_EQ(r.stage, Stage::Sequencing);
+    EXPECT_TRUE(r.proved) << r.reason;
+  }
+  EXPECT_NO_FATAL_FAILURE(expectValidPlan(p));
+}
+
 struct SceneCase {
   std::string scene;
   std::string planner;
