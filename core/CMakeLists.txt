@@ -26,6 +26,7 @@ add_library(mamp_core SHARED
   src/scene_loader.cpp
   src/scene_writer.cpp
   src/swept_motion_validator.cpp
+  src/utf8_text.cpp
   src/yaml_reader.cpp
 )
 mamp_shared_library(mamp_core core)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <regex>
@@ -21,6 +22,7 @@
 #include "mamp/bench/report.h"
 #include "mamp/bench/suite_runner.h"
 #include "mamp/core/input_error.h"
+#include "mamp/core/utf8_text.h"
 
 namespace mamp::cli {
 
@@ -146,9 +148,11 @@ class BenchCommand : public Command {
   }
 
   static nlohmann::json readJson(const fs::path& path) {
-    std::ifstream in(path);
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    requireUtf8(text, path.string());
     try {
-      return nlohmann::json::parse(in);
+      return nlohmann::json::parse(text);
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path.string(), 0, 0,
                        std::string("not a benchmark result file: ") + e.what());

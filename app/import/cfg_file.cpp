@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "mamp/core/input_error.h"
+#include "mamp/core/utf8_text.h"
 
 namespace mamp::import {
 
@@ -31,6 +32,7 @@ CfgFile readCfgFile(const std::string& path) {
   file.path = path;
   std::string section, raw;
   for (int lineNumber = 1; std::getline(in, raw); ++lineNumber) {
+    requireUtf8(raw, path, lineNumber);
     const std::string line = trim(raw.substr(0, raw.find('#')));
     if (line.empty()) continue;
     if (line.front() == '[') {

@@ -9,6 +9,7 @@
 
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/input_error.h"
+#include "mamp/core/utf8_text.h"
 #include "mamp/core/scene_writer.h"
 
 namespace mamp::import {
@@ -44,6 +45,7 @@ std::vector<PathState> readOmplAppPath(const std::string& pathFile) {
   std::vector<PathState> states;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
+    requireUtf8(line, pathFile, number);
     std::istringstream words(line);
     std::vector<std::string> fields;
     for (std::string word; words >> word;) fields.push_back(word);

@@ -9,6 +9,8 @@
 #include <set>
 #include <sstream>
 
+#include "mamp/core/utf8_text.h"
+
 namespace mamp {
 
 namespace {
@@ -41,6 +43,7 @@ bool isYamlNonFinite(const std::string& text) {
 }  // namespace
 
 YAML::Node YamlReader::parse(const std::string& text) const {
+  requireUtf8(text, file_);  // yaml-cpp passes ill-formed bytes into names
   try {
     // yaml-cpp's Load silently drops every document after the first.
     const std::vector<YAML::Node> documents = YAML::LoadAll(text);

@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "mamp/core/input_error.h"
+#include "mamp/core/utf8_text.h"
 
 namespace mamp::sequencing {
 
@@ -148,6 +149,7 @@ class PlanParser {
   }
 
   Plan parse(const std::string& text) {
+    requireUtf8(text, source_);
     json root;
     const PathTracker tracker(source_);
     // nlohmann parses without recursion, but copying, comparing and dumping a value recurse, and
