@@ -7,6 +7,7 @@
 
 #include "mamp/core/input_error.h"
 #include "viewer/viewer_assets.h"
+#include "viewer/viewer_requests.h"
 
 namespace mamp::viewer {
 
@@ -29,19 +30,17 @@ void sendJson(httplib::Response& response, const json& body, int status = 200) {
   response.set_content(body.dump(), "application/json");
 }
 
-// Bad requests get 400 with the InputError's text; anything else is a bug (500).
+// Bad requests get 400 with the InputError's text, a change while a plan is being computed 409;
+// anything else is a bug (500).
 template <typename Handler>
 httplib::Server::Handler jsonRoute(Handler handler) {
   return [handler](const httplib::Request& request, httplib::Response& response) {
     try {
-      json body = nullptr;
-      if (!request.body.empty()) {
-        body = json::parse(request.body, nullptr, false);
-        if (body.is_discarded()) throw InputError("request", 0, 0, "the body is not valid JSON");
-      }
-      sendJson(response, handler(body));
+      sendJson(response, handler(parseRequestBody(request.body)));
     } catch (const InputError& e) {
       sendJson(response, {{"error", e.what()}}, 400);
+    } catch (const SessionBusy& e) {
+      sendJson(response, {{"error", e.what()}}, 409);
     } catch (const std::exception& e) {
       sendJson(response, {{"error", std::string("internal error: ") + e.what()}}, 500);
     }
@@ -54,10 +53,12 @@ ViewerServer::ViewerServer(ViewerSession& session)
     : session_(session), server_(std::make_unique<httplib::Server>()) {
   // httplib's default also sets SO_REUSEPORT, which lets a second viewer share a busy port
   // silently; SO_REUSEADDR alone still allows a quick restart.
-  server_->set_socket_options([](socket_t socket) {
+  server_->set_socket_options([this](socket_t socket) {
     const int yes = 1;
     setsockopt(socket, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof(yes));
+    listening_ = socket;
   });
+  server_->set_payload_max_length(kMaxRequestBytes);  // larger bodies: 413, unread
   addRoutes();
 }
 
@@ -71,6 +72,9 @@ void ViewerServer::addRoutes() {
       response.set_content(std::string(asset.content), contentType(asset.name));
     });
   }
+  // Browsers ask for an icon; there is none, and a 404 would be a console error.
+  server_->Get("/favicon.ico",
+               [](const httplib::Request&, httplib::Response& response) { response.status = 204; });
   server_->Get("/api/state", jsonRoute([this](const json&) { return session_.state(); }));
   server_->Put("/api/goals",
                jsonRoute([this](const json& body) { return session_.setGoals(body); }));
@@ -90,6 +94,10 @@ int ViewerServer::bind(const std::string& host, int port) {
     throw InputError("--host/--port", 0, 0,
                      "cannot listen on " + host + ":" + std::to_string(port) +
                          " (address in use, or not an address of this machine)");
+  // httplib 0.11 listens with a backlog of 5: a burst of connections (a page's requests, a
+  // script's) overflows it and waits for TCP's one-second SYN retries. Listening again on the
+  // same socket raises the backlog.
+  if (listening_ >= 0) ::listen(listening_, kListenBacklog);
   return bound;
 }
 

@@ -38,6 +38,8 @@ class ViewerServer {
   std::unique_ptr<httplib::Server> server_;
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> inServe_{false};
+  int listening_ = -1;  // the listening socket, once bound
+  static constexpr int kListenBacklog = 256;
 };
 
 }  // namespace mamp::viewer

@@ -2,7 +2,6 @@
 
 #include <memory>
 
-#include "mamp/core/goal_edit.h"
 #include "mamp/core/input_error.h"
 #include "mamp/core/preliminary_checks.h"
 #include "mamp/core/scene_geometry.h"
@@ -12,6 +11,7 @@
 #include "mamp/sequencing/plan_io.h"
 #include "mamp/sequencing/plan_validator.h"
 #include "viewer/scene_json.h"
+#include "viewer/viewer_requests.h"
 
 namespace mamp::viewer {
 
@@ -19,9 +19,6 @@ namespace {
 
 using nlohmann::json;
 using namespace mamp::sequencing;
-
-// Requests carry no file position: errors name the request and the JSON member.
-constexpr const char* kRequest = "request";
 
 json checksToJson(const CheckReport& report) {
   json results = json::array();
@@ -33,18 +30,6 @@ json checksToJson(const CheckReport& report) {
 
 json planJson(const std::optional<Plan>& plan, const Scene& scene) {
   return plan ? json::parse(planToJson(*plan, scene)) : json(nullptr);
-}
-
-Pose2 poseFrom(const json& value, const std::string& member) {
-  if (!value.is_array() || value.size() != 3)
-    throw InputError(kRequest, 0, 0, member + ": expected [x, y, theta] or null");
-  double v[3];
-  for (int i = 0; i < 3; ++i) {
-    if (!value[i].is_number())
-      throw InputError(kRequest, 0, 0, member + "[" + std::to_string(i) + "]: expected a number");
-    v[i] = value[i].get<double>();
-  }
-  return Pose2{v[0], v[1], v[2]};
 }
 
 json summaryJson(const PipelineResult& result) {
@@ -96,54 +81,41 @@ json ViewerSession::state() const {
            {{"object_planner", config_.planning.objectPlanner.type},
             {"arm_planner", config_.planning.armPlanner.type},
             {"parallelize", config_.parallelize},
-            {"planners", planners}}}};
+            {"planners", planners}}},
+          {"busy", planning_}};
 }
 
 json ViewerSession::setGoals(const json& request) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!request.is_object() || !request.contains("goals") || !request["goals"].is_object())
-      throw InputError(kRequest, 0, 0, "expected {\"goals\": {\"OBJECT\": [x, y, theta], ...}}");
-    Scene edited = scene_;  // all or nothing
-    for (const auto& [name, value] : request["goals"].items()) {
-      const std::string member = "goals." + name;
-      const int object = requireObject(edited, name, member);
-      setGoal(edited, object,
-              value.is_null() ? std::nullopt : std::optional<Pose2>(poseFrom(value, member)),
-              member);
-    }
-    scene_ = std::move(edited);
+    if (planning_) throw SessionBusy("a plan is being computed; goals can change once it is done");
+    scene_ = sceneWithGoals(scene_, request);
     plan_.reset();
   }
   return state();
 }
 
 json ViewerSession::plan(const json& request) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!request.is_null() && !request.is_object())
-    throw InputError(kRequest, 0, 0, "expected a JSON object");
-  PipelineConfig config = config_;
-  for (const auto& [key, value] : request.items()) {
-    if (key == "parallelize") {
-      if (!value.is_boolean()) throw InputError(kRequest, 0, 0, "parallelize: expected a boolean");
-      config.parallelize = value.get<bool>();
-    } else if (key == "object_planner" || key == "arm_planner") {
-      if (!value.is_string()) throw InputError(kRequest, 0, 0, key + ": expected a planner name");
-      auto& spec =
-          key == "object_planner" ? config.planning.objectPlanner : config.planning.armPlanner;
-      // A new planner type starts from its defaults; the same type keeps the configured ones.
-      if (spec.type != value.get<std::string>())
-        spec = planners::PlannerSpec(value.get<std::string>(), {kRequest, 0, 0});
-      planners::validatePlannerSpec(spec);
-    } else {
-      throw InputError(
-          kRequest, 0, 0,
-          "unknown member '" + key + "'; expected parallelize, object_planner or arm_planner");
-    }
+  Scene scene;
+  PipelineConfig config;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    config = configForPlanRequest(config_, request);
+    if (planning_) throw SessionBusy("a plan is already being computed; ask again once it is done");
+    planning_ = true;
+    scene = scene_;
   }
+  // Whatever happens below, the session takes requests again afterwards.
+  struct PlanningDone {
+    ViewerSession& session;
+    ~PlanningDone() {
+      std::lock_guard<std::mutex> lock(session.mutex_);
+      session.planning_ = false;
+    }
+  } done{*this};
 
   auto geometry = std::make_shared<const SceneGeometry>(
-      scene_, planners::resolvedClearance(config.planning, scene_.workspace));
+      scene, planners::resolvedClearance(config.planning, scene.workspace));
   ManipulationPipeline pipeline(geometry, config);
   const PipelineResult result = pipeline.run();
 
@@ -166,7 +138,7 @@ json ViewerSession::plan(const json& request) {
   }
   for (const auto& r : result.rejections) {
     json suffix = json::array();
-    for (int o : r.suffix) suffix.push_back(scene_.objects[o].name);
+    for (int o : r.suffix) suffix.push_back(scene.objects[o].name);
     answer["rejections"].push_back({{"sequences", r.sequences},
                                     {"ending", suffix},
                                     {"stage", toString(r.stage)},
@@ -174,15 +146,16 @@ json ViewerSession::plan(const json& request) {
                                     {"reason", r.reason},
                                     {"proved", r.proved}});
   }
-  plan_ = result.plan;
-  if (plan_) {
-    const ValidationReport report = validatePlan(scene_, *plan_);
+  if (result.plan) {
+    const ValidationReport report = validatePlan(scene, *result.plan);
     json violations = json::array();
     for (const auto& v : report.violations) violations.push_back(formatViolation(v));
     answer["validation"] = {
         {"valid", report.valid()}, {"summary", report.summary()}, {"violations", violations}};
   }
-  answer["plan"] = planJson(plan_, scene_);
+  answer["plan"] = planJson(result.plan, scene);
+  std::lock_guard<std::mutex> lock(mutex_);
+  plan_ = result.plan;  // goals cannot have changed meanwhile: edits are refused while planning
   return answer;
 }
 

@@ -2,6 +2,10 @@
 // plans it computes, which must validate.
 #include "viewer/viewer_session.h"
 
+#include <chrono>
+#include <future>
+#include <thread>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <ompl/util/RandomNumbers.h>
@@ -177,6 +181,32 @@ TEST(ViewerSession, APlanFileOfAnotherSceneIsRefused) {
   EXPECT_THROW(other.loadPlan(dir + "/plan.json"), InputError);
   planner.loadPlan(dir + "/plan.json");
   expectValidPlan(planner.state()["plan"], oneArm);
+}
+
+TEST(ViewerSession, WhilePlanningTheStateAnswersAndChangesAreRefused) {
+  const Scene scene = bundled("koga1992.yaml");
+  ViewerSession session = sessionFor(scene);
+  EXPECT_FALSE(session.state()["busy"].get<bool>());
+  // pf proves OBJ_1 cannot pass OBJ_2's goal: long enough to ask in between.
+  auto first = std::async(std::launch::async, [&] { return session.plan(json::object()); });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!session.state()["busy"].get<bool>()) {
+    ASSERT_NE(first.wait_for(std::chrono::milliseconds(1)), std::future_status::ready)
+        << "the plan finished before it was seen busy";
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline);
+  }
+  EXPECT_THROW(session.plan(json::object()), SessionBusy);
+  EXPECT_THROW(session.setGoals({{"goals", {{"OBJ_1", nullptr}}}}), SessionBusy);
+  // A bad request is still a bad request, busy or not.
+  EXPECT_THROW(session.plan({{"speed", 2}}), InputError);
+  const json answer = first.get();
+  ASSERT_EQ(answer["outcome"], "planned");
+  expectValidPlan(answer["plan"], scene);
+  EXPECT_FALSE(session.state()["busy"].get<bool>());
+  EXPECT_EQ(session.state()["plan"], answer["plan"]);
+  // Afterwards, changes are taken again.
+  session.setGoals({{"goals", {{"OBJ_1", {16.3, 12.25, 0.1}}}}});
+  EXPECT_TRUE(session.state()["plan"].is_null());
 }
 
 }  // namespace
