@@ -205,7 +205,8 @@ function drawGoals(scene) {
     const goal = editing ? drag.pose : object.goal;
     if (!goal) continue;
     const outline = transform(object.polygon, goal);
-    ctx.strokeStyle = editing ? '#1f5fa8' : failed.has(object.name) ? '#b00020' : '#444';
+    // Red when a preliminary check of the goal fails, green when they all pass.
+    ctx.strokeStyle = editing ? '#1f5fa8' : failed.has(object.name) ? '#b00020' : '#2a6e2a';
     pathOf(outline);
     ctx.stroke();
     label(object.name + ' goal', centroid(outline), ctx.strokeStyle);
