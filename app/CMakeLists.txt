@@ -40,6 +40,7 @@ add_custom_command(
   VERBATIM)
 add_library(mamp_viewer
   viewer/scene_json.cpp
+  viewer/static_page.cpp
   viewer/viewer_requests.cpp
   viewer/viewer_server.cpp
   viewer/viewer_session.cpp

@@ -1,6 +1,8 @@
 'use strict';
 // The mamp viewer's page: draws the scene in the paper's style, lets the user set goals with the
-// mouse, asks `mamp view` to plan, and plays the plan's frames (docs/viewer.md).
+// mouse, asks `mamp view` to plan, and plays the plan's frames (docs/viewer.md). In a page
+// exported with `mamp view --export` the state is inlined (#mamp-data) and there is no server:
+// the page then only draws and plays.
 
 const canvas = document.getElementById('scene');
 const ctx = canvas.getContext('2d');
@@ -14,6 +16,7 @@ const ui = {
   armPlanner: document.getElementById('arm-planner'),
   parallelize: document.getElementById('parallelize'),
   planButton: document.getElementById('plan-button'),
+  saveScene: document.getElementById('save-scene'),
   savePlan: document.getElementById('save-plan'),
   status: document.getElementById('status'),
   checks: document.getElementById('checks'),
@@ -24,6 +27,7 @@ const ui = {
 const ARM_COLOURS = ['#1f5fa8', '#c0392b', '#27864a', '#8e44ad', '#d35400', '#16808a'];
 
 let state = null;     // the server's answer to GET /api/state
+let exported = false; // an exported page: no server behind it
 let time = 0;         // seconds into the plan
 let playing = false;
 let lastTick = null;  // animation clock, ms
@@ -511,7 +515,7 @@ function eventPoint(event) {
 }
 
 canvas.addEventListener('mousedown', (event) => {
-  if (!state || event.button !== 0) return;
+  if (!state || exported || event.button !== 0) return;
   const point = eventPoint(event);
   const hit = objectUnder(point);
   if (!hit) return;
@@ -528,7 +532,7 @@ canvas.addEventListener('mousedown', (event) => {
 });
 
 canvas.addEventListener('mousemove', (event) => {
-  if (!state) return;
+  if (!state || exported) return;
   const point = eventPoint(event);
   if (!drag) {
     canvas.className = objectUnder(point) ? 'grab' : '';
@@ -555,7 +559,7 @@ window.addEventListener('mouseup', () => {
 });
 
 canvas.addEventListener('dblclick', (event) => {
-  if (!state) return;
+  if (!state || exported) return;
   const point = eventPoint(event);
   for (const object of state.scene.objects)
     if (object.goal && insidePolygon(point, transform(object.polygon, object.goal)))
@@ -564,7 +568,7 @@ canvas.addEventListener('dblclick', (event) => {
 
 let wheelTimer = null;
 canvas.addEventListener('wheel', (event) => {
-  if (!state) return;
+  if (!state || exported) return;
   const point = eventPoint(event);
   const object = state.scene.objects.find(
       (o) => o.goal && insidePolygon(point, transform(o.polygon, o.goal)));
@@ -590,13 +594,23 @@ window.addEventListener('keydown', (event) => {
 });
 new ResizeObserver(() => { fitView(); draw(); }).observe(canvas);
 
+// An exported page shows what it holds; planning and editing need `mamp view`.
+function showExported() {
+  exported = true;
+  document.body.classList.add('exported');
+  const source = state.scene.source ? ` from ${state.scene.source}` : '';
+  setStatus(`exported${source} by mamp view --export: playback only`);
+}
+
 (async function start() {
+  const inlined = document.getElementById('mamp-data');
   try {
-    state = await request('GET', '/api/state');
+    state = inlined ? JSON.parse(inlined.textContent) : await request('GET', '/api/state');
   } catch (error) {
     setStatus(`cannot reach mamp view: ${error.message}`, 'error');
     return;
   }
+  if (inlined) showExported(); else ui.saveScene.href = '/api/scene.yaml';
   const p = state.planning;
   fillPlanners(ui.objectPlanner, p.planners, p.object_planner);
   fillPlanners(ui.armPlanner, p.planners, p.arm_planner);
