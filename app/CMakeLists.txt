@@ -1,11 +1,13 @@
-# The drawing code (cairo), shared by `mamp render`, `mamp query -o` and the plan snapshots.
+# The drawing code (cairo), shared by `mamp render`, `mamp query -o`, the plan snapshots and the
+# plan animations (giflib).
 add_library(mamp_render
   render/canvas.cpp
+  render/plan_animation.cpp
   render/plan_painter.cpp
   render/scene_painter.cpp
 )
 target_include_directories(mamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mamp_render PUBLIC mamp_sequencing mamp_core PkgConfig::CAIRO)
+target_link_libraries(mamp_render PUBLIC mamp_sequencing mamp_core PkgConfig::CAIRO PRIVATE GIF::GIF)
 mamp_set_warnings(mamp_render)
 
 # The OMPL.app importer (`mamp import-omplapp`): .cfg reading, mesh projection with Assimp

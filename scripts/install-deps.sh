@@ -13,6 +13,7 @@ packages=(
   libcairo2-dev libassimp-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-yaml
+  libgif-dev
 )
 
 sudo_cmd=()

@@ -20,7 +20,7 @@ function(mamp_add_test_suite name folder)
 endfunction()
 
 mamp_add_test_suite(mamp_core_tests core mamp_core Boost::boost)
-mamp_add_test_suite(mamp_app_tests app mamp_import mamp_viewer PkgConfig::HTTPLIB mamp_sequencing mamp_core)
+mamp_add_test_suite(mamp_app_tests app mamp_import mamp_viewer PkgConfig::HTTPLIB GIF::GIF mamp_sequencing mamp_core)
 mamp_add_test_suite(mamp_planners_tests planners mamp_planners mamp_core)
 mamp_add_test_suite(mamp_sequencing_tests sequencing mamp_sequencing mamp_planners mamp_core)
 mamp_add_test_suite(mamp_bench_tests bench mamp_bench mamp_sequencing mamp_planners mamp_core)

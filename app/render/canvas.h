@@ -27,6 +27,8 @@ class Canvas {
   Canvas& operator=(const Canvas&) = delete;
 
   cairo_t* context() const { return cr_; }
+  /// The surface drawn on (an image surface unless the path ends in .svg).
+  cairo_surface_t* surface() const { return surface_; }
   /// Line widths and font sizes are given in pixels; this converts them to workspace units.
   double pixels(double px) const { return px / scale_; }
   /// Writes the file; throws OutputFileError naming the path when cairo cannot.

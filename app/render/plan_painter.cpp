@@ -91,10 +91,14 @@ void paintPlanSnapshots(const Scene& scene, const Plan& plan, const std::string&
   canvas.finish();
 }
 
-void paintPlanFrame(const Scene& scene, const Plan& plan, double t, const std::string& path) {
-  Canvas canvas(scene.workspace, defaultScale(scene), path);
+void paintPlanInstant(Canvas& canvas, const Scene& scene, const Plan& plan, double t) {
   paintState(canvas, scene, frameAt(plan, t));
   paintCaption(canvas, scene, caption(scene, plan, t, 'x'));
+}
+
+void paintPlanFrame(const Scene& scene, const Plan& plan, double t, const std::string& path) {
+  Canvas canvas(scene.workspace, defaultScale(scene), path);
+  paintPlanInstant(canvas, scene, plan, t);
   canvas.finish();
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mamp/sequencing/plan.h"
+#include "render/canvas.h"
 
 namespace mamp::render {
 
@@ -18,6 +19,9 @@ struct SnapshotOptions {
 /// there are `panels`), draws them and writes `path` (.png or .svg).
 void paintPlanSnapshots(const Scene& scene, const sequencing::Plan& plan, const std::string& path,
                         const SnapshotOptions& options = {});
+
+/// The plan at `t` (the frame at or just before it) with a caption, on `canvas`.
+void paintPlanInstant(Canvas& canvas, const Scene& scene, const sequencing::Plan& plan, double t);
 
 /// One instant of the plan drawn alone (the frame at or just before `t`).
 void paintPlanFrame(const Scene& scene, const sequencing::Plan& plan, double t,
