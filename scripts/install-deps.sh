@@ -14,6 +14,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-yaml
   libgif-dev
+  # the viewer's browser tests (tests/browser/) and the server's load test
+  chromium chromium-driver python3-selenium python3-pil
 )
 
 sudo_cmd=()

@@ -49,3 +49,21 @@ foreach(mode headers examples)
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(InstalledPackage.${mode} PROPERTIES TIMEOUT 1200)
 endforeach()
+
+# `mamp view` as people and programs use it: headless Chromium through Selenium (the scenario of
+# tests/browser/viewer_scenario_test.py, the exported page from file://) and the server under
+# load (tests/load/). Debian's python3 runs them: it has python3-selenium. Screenshots go to
+# build/tests/browser/.
+find_program(MAMP_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(mamp_browser_out ${CMAKE_CURRENT_BINARY_DIR}/browser)
+file(MAKE_DIRECTORY ${mamp_browser_out})
+foreach(script viewer_scenario exported_page)
+  add_test(NAME Browser.${script}
+           COMMAND ${MAMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/browser/${script}_test.py
+                   $<TARGET_FILE:mamp> ${PROJECT_SOURCE_DIR} ${mamp_browser_out})
+  set_tests_properties(Browser.${script} PROPERTIES TIMEOUT 300)
+endforeach()
+add_test(NAME ViewerLoad.concurrent_requests
+         COMMAND ${MAMP_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/load/viewer_load_test.py
+                 $<TARGET_FILE:mamp> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ViewerLoad.concurrent_requests PROPERTIES TIMEOUT 300)
