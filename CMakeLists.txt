@@ -13,6 +13,7 @@ option(MAMP_BUILD_TESTS "Build the test suite" ON)
 option(MAMP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 include(cmake/MampDependencies.cmake)
+include(cmake/MampSanitizers.cmake)
 include(cmake/MampWarnings.cmake)
 include(cmake/MampLibraries.cmake)
 include(cmake/MampPlugin.cmake)

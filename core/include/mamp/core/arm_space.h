@@ -34,6 +34,7 @@ class ArmValidityChecker : public ompl::base::StateValidityChecker, public Ignor
   ArmValidityChecker(ompl::base::SpaceInformation* si, SceneGeometryPtr geometry, int arm,
                      std::vector<ArmConfig> arms);
 
+  using ompl::base::StateValidityChecker::isValid;  // OMPL's overloads stay visible
   bool isValid(const ompl::base::State* state) const override;
   bool isValid(const ArmConfig& q) const;
   /// The wrist joint q3 moves no link: arm-arm validity ignores it.

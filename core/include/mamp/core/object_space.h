@@ -42,6 +42,7 @@ class ObjectValidityChecker : public ompl::base::StateValidityChecker,
   /// Valid poses must also satisfy `predicate` (checked after collision, as it is usually dearer).
   void addPredicate(PosePredicate predicate);
 
+  using ompl::base::StateValidityChecker::isValid;  // OMPL's overloads stay visible
   bool isValid(const ompl::base::State* state) const override;
   bool isValid(const Pose2& pose) const;
   /// Collision and workspace only, without the extra predicates.
