@@ -8,6 +8,10 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "mamp/core/utf8_text.h"
 
@@ -40,20 +44,63 @@ bool isYamlNonFinite(const std::string& text) {
     if (body == word) return true;
   return false;
 }
+// Where each document's first node is, and nothing else. yaml-cpp's LoadAll never returns on a
+// ',' where a document should start: it yields an empty document there, does not move on, and
+// yields it again, for ever, allocating as it goes (found by fuzz/scene_loader_fuzzer). Parsing
+// events with this handler, two documents at most, cannot loop.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark&) override { open_ = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (open_) marks.push_back(mark);
+    open_ = false;
+  }
+  bool open_ = false;
+};
 }  // namespace
 
 YAML::Node YamlReader::parse(const std::string& text) const {
   requireUtf8(text, file_);  // yaml-cpp passes ill-formed bytes into names
   try {
-    // yaml-cpp's Load silently drops every document after the first.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      const YAML::Mark mark = documents[1].Mark();
-      throw InputError(file_, mark.is_null() ? 0 : mark.line + 1,
-                       mark.is_null() ? 0 : mark.column + 1,
+    // yaml-cpp's Load silently drops every document after the first: look for a second one.
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentStarts documents;
+    while (documents.marks.size() < 2 && parser.HandleNextDocument(documents)) {
+    }
+    if (documents.marks.size() > 1) {
+      const YAML::Mark mark = documents.marks[1];
+      const int line = mark.is_null() ? 0 : mark.line + 1;
+      const int column = mark.is_null() ? 0 : mark.column + 1;
+      const char at = mark.pos >= 0 && static_cast<std::size_t>(mark.pos) < text.size()
+                          ? text[static_cast<std::size_t>(mark.pos)]
+                          : '\0';
+      if (at == ',')
+        throw InputError(file_, line, column, "malformed YAML: ',' outside a [...] or {...}");
+      throw InputError(file_, line, column,
                        "a second YAML document (after '---'); expected one document per file");
     }
-    return documents.empty() ? YAML::Node() : documents.front();
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file_, e.mark.is_null() ? 0 : e.mark.line + 1,
                      e.mark.is_null() ? 0 : e.mark.column + 1, "malformed YAML: " + e.msg);

@@ -711,6 +711,18 @@ TEST(SceneLoaderErrors, ASecondYamlDocumentIsRefused) {
   expectErrorAt(kBase + "---\nname: other\n", "name: other", {"second YAML document"});
 }
 
+// fuzz/scene_loader_fuzzer found that yaml-cpp's LoadAll loops for ever, allocating, on a ','
+// where a document should start. It is refused at its place.
+TEST(SceneLoaderErrors, AStrayCommaIsRefusedAtItsPlace) {
+  for (const std::string stray : {",", "  ,\n", "# comment\n,"}) {
+    const InputError e = errorOf(stray);
+    EXPECT_EQ(e.line(), stray[0] == '#' ? 2 : 1) << e.what();
+    EXPECT_EQ(e.column(), stray[0] == ' ' ? 3 : 1) << e.what();
+    EXPECT_THAT(e.problem(), HasSubstr("',' outside a [...] or {...}")) << e.what();
+  }
+  expectErrorAt("[1, 2]\n,\n", ",\n", {"',' outside"});
+}
+
 TEST(SceneLoaderErrors, NegativeNanIsNamedNonFinite) {
   const InputError e = errorOf(edit(kBase, "link_width: 0.2", "link_width: -.nan"));
   EXPECT_THAT(e.problem(), HasSubstr("finite")) << e.what();
