@@ -16,6 +16,8 @@ packages=(
   libgif-dev
   # the viewer's browser tests (tests/browser/) and the server's load test
   chromium chromium-driver python3-selenium python3-pil
+  # the sanitizer run and the fuzzers (scripts/sanitize-tests.sh, scripts/fuzz.sh)
+  clang libclang-rt-14-dev
 )
 
 sudo_cmd=()
