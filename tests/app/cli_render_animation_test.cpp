@@ -29,7 +29,9 @@ std::unique_ptr<GifFileType, GifCloser> readGif(const std::string& path) {
   int error = 0;
   std::unique_ptr<GifFileType, GifCloser> gif(DGifOpenFileName(path.c_str(), &error));
   EXPECT_TRUE(gif) << GifErrorString(error);
-  if (gif) EXPECT_EQ(DGifSlurp(gif.get()), GIF_OK) << GifErrorString(gif->Error);
+  if (gif) {
+    EXPECT_EQ(DGifSlurp(gif.get()), GIF_OK) << GifErrorString(gif->Error);
+  }
   return gif;
 }
 
