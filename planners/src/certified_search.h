@@ -42,7 +42,7 @@ class CertifiedSearch {
  public:
   CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
                   const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
-                  unsigned maxLevel);
+                  unsigned maxLevel, std::uint64_t proofAfter);
   ~CertifiedSearch();
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
@@ -70,8 +70,6 @@ class CertifiedSearch {
     kRejected = 16,  // refused at least once and not entered
   };
   static constexpr std::uint8_t kNoParent = 0, kRootParent = 0xff, kFarParent = 0xfe;
-  /// A search this large without a path asks for a proof before going on.
-  static constexpr std::uint64_t kProofAfterExpansions = 256;
   struct LeafState {
     std::uint8_t flags = 0;
     CellKey parent;
@@ -113,6 +111,8 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
+  std::uint64_t proofAfter_;          // a search this large without a path first asks for a proof
+  std::uint64_t coarseExpanded_ = 0;  // level-0 leaves entered: the budget for eager splits
   bool constrained_;
   CellTree tree_;
   ZeroedBytes levelZeroFlags_;
@@ -125,10 +125,15 @@ class CertifiedSearch {
     std::uint64_t order;
     CellKey cell;
     bool operator>(const Refused& o) const {
+      if (cell.level() != o.cell.level()) return cell.level() > o.cell.level();
       return potential != o.potential ? potential > o.potential : order > o.order;
     }
   };
-  std::vector<Refused> refused_;  // a heap of MIXED leaves refused, lowest potential on top
+  // A heap of MIXED leaves refused: the coarsest on top, then the lowest potential. Coarse
+  // first, because a well's walls are refused again at every level: refining them deeper
+  // before every coarse leaf has had its turn crawls down the walls instead of finding the
+  // passage out.
+  std::vector<Refused> refused_;
   std::uint64_t order_ = 0;
   Pose2 startPose_, goalPose_;
   CellKey startLeaf_, goalLeaf_;

@@ -86,6 +86,10 @@ class PotentialField : public ompl::base::Planner {
   /// Cells along the workspace's longer side of the workspace potential's bitmap.
   void setBitmapCells(unsigned cells);
   unsigned getBitmapCells() const { return bitmapCells_; }
+  /// `workspace_nf1` only: add the body centre's field on the workspace grown by the body's inner
+  /// radius (off: the paper's two control points alone).
+  void setCentreField(bool on) { centreField_ = on; }
+  bool getCentreField() const { return centreField_; }
   /// Try the straight motion from start to goal before building any potential.
   void setDirectConnection(bool tryIt) { directConnection_ = tryIt; }
   bool getDirectConnection() const { return directConnection_; }
@@ -95,6 +99,10 @@ class PotentialField : public ompl::base::Planner {
   /// How many times a cell may be split in two along each axis (0 to 8).
   void setMaxRefinement(unsigned levels);
   unsigned getMaxRefinement() const { return maxRefinement_; }
+  /// Cells the certified search expands before it first asks whether a path can exist at all
+  /// (rasterising every cell for the proof); the proof also runs whenever the search runs dry.
+  void setProofAfter(unsigned expansions) { proofAfter_ = expansions; }
+  unsigned getProofAfter() const { return proofAfter_; }
 
   /// Overrides the potential `setup` would choose; it is kept across clear().
   void setPotential(GridPotentialPtr potential) { customPotential_ = std::move(potential); }
@@ -148,10 +156,12 @@ class PotentialField : public ompl::base::Planner {
   std::string potentialName_{"auto"};
   std::string arbitration_{"sum"};
   double epsilon_{0.1};
-  unsigned bitmapCells_{256};
+  unsigned bitmapCells_{128};
+  bool centreField_{true};
   bool directConnection_{true};
   bool certified_{true};
   unsigned maxRefinement_{5};
+  unsigned proofAfter_{128};
 
   GridPotentialPtr customPotential_;
   GridPotentialPtr potential_;
