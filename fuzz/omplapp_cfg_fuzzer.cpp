@@ -12,9 +12,9 @@
 
 namespace {
 std::string inputFile() {
-  static const std::string path = (std::filesystem::temp_directory_path() /
-                                   ("mamp-fuzz-" + std::to_string(getpid()) + ".cfg"))
-                                      .string();
+  static const std::string path =
+      (std::filesystem::temp_directory_path() / ("mamp-fuzz-" + std::to_string(getpid()) + ".cfg"))
+          .string();
   return path;
 }
 }  // namespace

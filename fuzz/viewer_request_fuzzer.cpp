@@ -28,8 +28,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size == 0) return 0;
   const bool goals = data[0] % 2 == 0;
   try {
-    const nlohmann::json body =
-        viewer::parseRequestBody(std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1));
+    const nlohmann::json body = viewer::parseRequestBody(
+        std::string_view(reinterpret_cast<const char*>(data) + 1, size - 1));
     if (goals) {
       const nlohmann::json state = session().setGoals(body);
       (void)state.dump();  // what the server sends back

@@ -9,8 +9,8 @@
 
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/input_error.h"
-#include "mamp/core/utf8_text.h"
 #include "mamp/core/scene_writer.h"
+#include "mamp/core/utf8_text.h"
 
 namespace mamp::import {
 

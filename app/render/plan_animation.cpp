@@ -45,7 +45,8 @@ GifByteType nearestIndex(int r, int g, int b) {
   const int grey = std::clamp(static_cast<int>((r + g + b) / 3.0 * kGreys / 255.0), 0, kGreys - 1);
   const int v = static_cast<int>(std::lround(255.0 * (grey + 0.5) / kGreys));
   const int greyError = square(r - v) + square(g - v) + square(b - v);
-  if (greyError < cubeError) return static_cast<GifByteType>(kCubeLevels * kCubeLevels * kCubeLevels + grey);
+  if (greyError < cubeError)
+    return static_cast<GifByteType>(kCubeLevels * kCubeLevels * kCubeLevels + grey);
   return static_cast<GifByteType>((cr * kCubeLevels + cg) * kCubeLevels + cb);
 }
 

@@ -45,8 +45,8 @@ std::string staticPage(const nlohmann::json& state) {
   replaceOnce(page, "<link rel=\"stylesheet\" href=\"/viewer.css\">",
               "<style>\n" + inlined(asset("viewer.css"), "</style") + "</style>");
   replaceOnce(page, "<script src=\"/viewer.js\"></script>",
-              "<script id=\"mamp-data\" type=\"application/json\">" + data + "</script>\n<script>\n" +
-                  inlined(asset("viewer.js"), "</script") + "</script>");
+              "<script id=\"mamp-data\" type=\"application/json\">" + data +
+                  "</script>\n<script>\n" + inlined(asset("viewer.js"), "</script") + "</script>");
   return page;
 }
 

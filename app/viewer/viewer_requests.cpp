@@ -31,7 +31,8 @@ Pose2 poseFrom(const json& value, const std::string& member) {
 // The 1-based line and column of a byte offset.
 std::pair<int, int> placeOf(std::string_view text, std::size_t byte) {
   byte = std::min(byte, text.size());
-  const auto lines = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n');
+  const auto lines =
+      std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(byte), '\n');
   const auto lineStart = text.rfind('\n', byte == 0 ? 0 : byte - 1);
   const std::size_t column =
       lineStart == std::string_view::npos || byte == 0 ? byte : byte - lineStart - 1;
@@ -46,8 +47,8 @@ json parseRequestBody(std::string_view body) {
   bool tooDeep = false;
   const json::parser_callback_t limitDepth = [&tooDeep](int depth, json::parse_event_t event,
                                                         json&) {
-    if (depth > kMaxRequestNesting && (event == json::parse_event_t::object_start ||
-                                       event == json::parse_event_t::array_start))
+    if (depth > kMaxRequestNesting &&
+        (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start))
       tooDeep = true;
     return !tooDeep;
   };

@@ -43,12 +43,11 @@ std::size_t sequenceLength(std::string_view text, std::size_t i, std::string& pr
     if (!inRange) {
       problem = "byte " + hexByte(lead) + " starts a " + std::to_string(length) +
                 "-byte character that " +
-                (i + k >= text.size()
-                     ? std::string("the text ends inside")
-                     : "byte " + hexByte(byte(i + k)) + " does not continue" +
-                           (k == 1 && (low != 0x80 || high != 0xBF)
-                                ? " (overlong form, surrogate or above U+10FFFF)"
-                                : ""));
+                (i + k >= text.size() ? std::string("the text ends inside")
+                                      : "byte " + hexByte(byte(i + k)) + " does not continue" +
+                                            (k == 1 && (low != 0x80 || high != 0xBF)
+                                                 ? " (overlong form, surrogate or above U+10FFFF)"
+                                                 : ""));
       return 0;
     }
   }

@@ -18,8 +18,8 @@
 namespace mamp {
 namespace {
 
-using ::testing::HasSubstr;
 using test::runMamp;
+using ::testing::HasSubstr;
 
 struct GifCloser {
   void operator()(GifFileType* gif) const { DGifCloseFile(gif, nullptr); }

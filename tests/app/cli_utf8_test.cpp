@@ -12,9 +12,9 @@
 namespace mamp {
 namespace {
 
+using test::runMamp;
 using ::testing::HasSubstr;
 using ::testing::Not;
-using test::runMamp;
 
 std::string quoted(const std::string& path) {
   return "'" + path + "'";
@@ -48,9 +48,8 @@ void expectRefusedAt(const test::CommandResult& result, const std::string& place
 TEST(CliUtf8, AnObjectNameInASceneIsRefusedAtLoad) {
   const std::string dir = test::temporaryDirectory();
   // `  - name: BLOCK` is line 14; the bad byte is the 13th character.
-  const std::string scene =
-      corrupted(test::sourcePath("scenes/one_arm.yaml"), "name: BLOCK", "name: BL\xFFOCK", dir,
-                "scene.yaml");
+  const std::string scene = corrupted(test::sourcePath("scenes/one_arm.yaml"), "name: BLOCK",
+                                      "name: BL\xFFOCK", dir, "scene.yaml");
   expectRefusedAt(runMamp("check " + quoted(scene)), scene + ":14:13");
   const auto plan = runMamp("plan " + quoted(scene) + " -o " + quoted(dir + "/plan.json"));
   expectRefusedAt(plan, scene + ":14:13");
@@ -61,8 +60,8 @@ TEST(CliUtf8, AConfigurationFileIsRefused) {
   const std::string dir = test::temporaryDirectory();
   const std::string config = dir + "/config.yaml";
   std::ofstream(config, std::ios::binary) << "object_planner: pf\n# caf\xFF\ntime_limit: 2\n";
-  expectRefusedAt(runMamp("plan " + quoted(test::sourcePath("scenes/one_arm.yaml")) +
-                          " --config " + quoted(config)),
+  expectRefusedAt(runMamp("plan " + quoted(test::sourcePath("scenes/one_arm.yaml")) + " --config " +
+                          quoted(config)),
                   config + ":2:6");
 }
 
@@ -87,7 +86,8 @@ TEST(CliUtf8, ABenchmarkSuiteIsRefused) {
 
 TEST(CliUtf8, ABenchmarkShardsResultFileIsRefusedWhenMerged) {
   const std::string dir = test::temporaryDirectory();
-  std::ofstream(dir + "/results-part-1-of-1.json", std::ios::binary) << "{\n \"name\": \"t\xFF\"\n}\n";
+  std::ofstream(dir + "/results-part-1-of-1.json", std::ios::binary)
+      << "{\n \"name\": \"t\xFF\"\n}\n";
   expectRefusedAt(runMamp("bench " + quoted(test::sourcePath("tests/data/bench/tiny_suite.yaml")) +
                           " -o " + quoted(dir) + " --merge"),
                   dir + "/results-part-1-of-1.json:2:12");
@@ -105,8 +105,8 @@ TEST(CliUtf8, AnOmplAppProblemAndPathFileAreRefused) {
                   cfg + ":5:14");
   const std::string path =
       corrupted(data + "offset_robot.path", "4.55 5.45", "4.55\xFF 5.45", dir, "bad.path");
-  expectRefusedAt(runMamp("import-omplapp " + quoted(data + "offset_robot.cfg") +
-                          " --check-path " + quoted(path)),
+  expectRefusedAt(runMamp("import-omplapp " + quoted(data + "offset_robot.cfg") + " --check-path " +
+                          quoted(path)),
                   path + ":2:5");
 }
 

@@ -30,7 +30,10 @@ InputError refusal(const std::string& body) {
 TEST(ViewerRequests, BodiesParseToJsonAndAnEmptyOneToNull) {
   EXPECT_TRUE(parseRequestBody("").is_null());
   EXPECT_EQ(parseRequestBody(R"({"goals": {"OBJ_1": [1, 2, 0]}})")["goals"]["OBJ_1"][1], 2);
-  EXPECT_EQ(parseRequestBody("{\"goals\": {\"Gr\xC3\xBC\xC3\x9F" "e\": null}}")["goals"].size(), 1u);
+  EXPECT_EQ(parseRequestBody("{\"goals\": {\"Gr\xC3\xBC\xC3\x9F"
+                             "e\": null}}")["goals"]
+                .size(),
+            1u);
 }
 
 TEST(ViewerRequests, BadBodiesAreRefusedWithTheirPlace) {
@@ -64,8 +67,8 @@ TEST(ViewerRequests, GoalRequestsApplyAllOrNothing) {
 
 TEST(ViewerRequests, PlanRequestsChoosePlannersAndParallelization) {
   const sequencing::PipelineConfig base;
-  const auto config = configForPlanRequest(
-      base, {{"object_planner", "RRTConnect"}, {"parallelize", false}});
+  const auto config =
+      configForPlanRequest(base, {{"object_planner", "RRTConnect"}, {"parallelize", false}});
   EXPECT_EQ(config.planning.objectPlanner.type, "RRTConnect");
   EXPECT_EQ(config.planning.armPlanner.type, base.planning.armPlanner.type);
   EXPECT_FALSE(config.parallelize);

@@ -42,7 +42,10 @@ def drag(driver, canvas, start, end, steps=12):
 
 
 def failed_checks(driver):
-    return [e.text for e in driver.find_elements(By.CSS_SELECTOR, "#checks li.failed")]
+    # One script call: the list is redrawn as answers arrive, and an element found by one call
+    # may be gone by the next.
+    return driver.execute_script(
+        "return [...document.querySelectorAll('#checks li.failed')].map((e) => e.innerText);")
 
 
 def object_goal(driver, name):

@@ -29,7 +29,10 @@ TEST(Utf8Text, WellFormedTextPasses) {
   EXPECT_NO_THROW(requireUtf8("\xC2\x80 \xDF\xBF \xE0\xA0\x80 \xEF\xBF\xBF", "f"));
   EXPECT_NO_THROW(requireUtf8("\xED\x9F\xBF \xEE\x80\x80", "f"));  // around the surrogates
   EXPECT_NO_THROW(requireUtf8("\xF0\x90\x80\x80 \xF4\x8F\xBF\xBF", "f"));
-  EXPECT_NO_THROW(requireUtf8("\xEF\xBB\xBFname: Gr\xC3\xBC\xC3\x9F" "e \xE2\x86\x92 \xF0\x9F\xA4\x96", "f"));
+  EXPECT_NO_THROW(
+      requireUtf8("\xEF\xBB\xBFname: Gr\xC3\xBC\xC3\x9F"
+                  "e \xE2\x86\x92 \xF0\x9F\xA4\x96",
+                  "f"));
 }
 
 TEST(Utf8Text, EachIllFormedSequenceIsRefusedAtItsPlace) {
@@ -42,10 +45,10 @@ TEST(Utf8Text, EachIllFormedSequenceIsRefusedAtItsPlace) {
       {"name: OBJ\xFF", 1, 10, "byte 0xFF never occurs in UTF-8"},
       {"a\nbb\n\xC3\xA9t\xE9", 3, 3, "byte 0xE9 starts a 3-byte character that the text ends"},
       {"x: \x80", 1, 4, "byte 0x80 continues a character that did not start"},
-      {"\xC0\xAF", 1, 1, "byte 0xC0 never occurs"},          // overlong '/'
-      {"\xE0\x80\xAF", 1, 1, "overlong form, surrogate"},    // overlong '/'
-      {"\xED\xA0\x80", 1, 1, "overlong form, surrogate"},    // U+D800
-      {"\xF4\x90\x80\x80", 1, 1, "above U+10FFFF"},          // U+110000
+      {"\xC0\xAF", 1, 1, "byte 0xC0 never occurs"},        // overlong '/'
+      {"\xE0\x80\xAF", 1, 1, "overlong form, surrogate"},  // overlong '/'
+      {"\xED\xA0\x80", 1, 1, "overlong form, surrogate"},  // U+D800
+      {"\xF4\x90\x80\x80", 1, 1, "above U+10FFFF"},        // U+110000
       {"\xF5\x80\x80\x80", 1, 1, "byte 0xF5 never occurs"},
       {"ok \xC3(", 1, 4, "byte 0x28 does not continue"},
       {"\xE2\x82", 1, 1, "the text ends inside"},
