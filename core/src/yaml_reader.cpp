@@ -228,14 +228,26 @@ bool YamlReader::boolean(const YAML::Node& node, const std::string& what) const 
   return value;
 }
 
+void YamlReader::requireUtf8Scalar(const YAML::Node& node, const std::string& what) const {
+  // The file's bytes were checked on reading, but what the YAML reader makes of them (escapes,
+  // control bytes) is checked again: names end up in JSON plans, which hold UTF-8 only.
+  try {
+    requireUtf8(node.Scalar(), file_);
+  } catch (const InputError& bad) {
+    fail(node, what + " is not UTF-8 text once read: " + bad.problem());
+  }
+}
+
 std::string YamlReader::string(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar() || node.Scalar().empty())
     fail(node, what + " must be a non-empty string, found " + describe(node));
+  requireUtf8Scalar(node, what);
   return node.Scalar();
 }
 
 std::string YamlReader::scalarText(const YAML::Node& node, const std::string& what) const {
   if (!node.IsScalar()) fail(node, what + " must be a single value, found " + describe(node));
+  requireUtf8Scalar(node, what);
   return node.Scalar();
 }
 

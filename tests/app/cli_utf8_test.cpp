@@ -56,6 +56,21 @@ TEST(CliUtf8, AnObjectNameInASceneIsRefusedAtLoad) {
   EXPECT_THAT(plan.output, Not(HasSubstr("invalid UTF-8 byte")));
 }
 
+// A fuzzing find: raw control bytes in a plain scalar pass the file's byte check, yet the name
+// the YAML reader makes of them is not UTF-8. It is refused at its place.
+TEST(CliUtf8, ANameThatIsNotUtf8OnceReadIsRefusedAtItsPlace) {
+  const std::string dir = test::temporaryDirectory();
+  const std::string scene = corrupted(test::sourcePath("scenes/one_arm.yaml"), "name: BLOCK",
+                                      std::string("name: BL\x01\x00_OCK", 14), dir, "scene.yaml");
+  for (const std::string command : {"check ", "plan "}) {
+    const auto result = runMamp(command + quoted(scene) +
+                                (command == "plan " ? " -o " + quoted(dir + "/p.json") : ""));
+    EXPECT_EQ(result.exitCode, 2) << result.output;
+    EXPECT_THAT(result.output, HasSubstr(scene + ":14:"));
+    EXPECT_THAT(result.output, HasSubstr("is not UTF-8 text once read"));
+  }
+}
+
 TEST(CliUtf8, AConfigurationFileIsRefused) {
   const std::string dir = test::temporaryDirectory();
   const std::string config = dir + "/config.yaml";

@@ -26,6 +26,8 @@ class YamlReader {
   YAML::Node parseFile() const;
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& problem) const;
+  /// Fails at `node` when its scalar, escapes read, is not UTF-8.
+  void requireUtf8Scalar(const YAML::Node& node, const std::string& what) const;
 
   /// Requires a mapping and rejects keys outside `allowed` (suggesting the nearest valid one).
   void expectMapping(const YAML::Node& node, const std::string& what,
