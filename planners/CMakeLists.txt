@@ -15,6 +15,7 @@ add_library(mamp_planners SHARED
   src/nf1.cpp
   src/param_value_check.cpp
   src/path_check.cpp
+  src/path_length_objective.cpp
   src/path_query.cpp
   src/planner_registry.cpp
   src/planner_spec.cpp

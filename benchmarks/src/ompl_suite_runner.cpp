@@ -5,13 +5,13 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
 #include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include "mamp/bench/suite_runner.h"
 #include "mamp/core/input_error.h"
 #include "mamp/planners/path_check.h"
+#include "mamp/planners/path_length_objective.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
 #include "progress_bar.h"
@@ -84,7 +84,7 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
 ob::OptimizationObjectivePtr objectiveFor(const Suite& suite, const ob::SpaceInformationPtr& si) {
   ob::OptimizationObjectivePtr objective;
   if (suite.objective == "length")
-    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective = std::make_shared<planners::PathLengthObjective>(si);
   else if (suite.objective == "mechanical_work")
     objective = std::make_shared<ob::MechanicalWorkOptimizationObjective>(si);
   else if (suite.objective == "max_min_clearance")
@@ -96,7 +96,7 @@ ob::OptimizationObjectivePtr objectiveFor(const Suite& suite, const ob::SpaceInf
   if (!objective && suite.firstSolution) {
     // A plain path-length objective whose threshold any path meets: anytime planners stop at
     // their first solution instead of spending the whole time limit improving it.
-    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    objective = std::make_shared<planners::PathLengthObjective>(si);
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   }
   return objective;

@@ -6,12 +6,12 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <ompl/util/Exception.h>
 
 #include "mamp/core/input_error.h"
 #include "mamp/planners/path_check.h"
+#include "mamp/planners/path_length_objective.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
 
@@ -29,7 +29,7 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
   const bool anytime = entry && entry->anytime;
   if (anytime) {
     // A path-length objective whose threshold any path meets: stop at the first solution.
-    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    auto objective = std::make_shared<PathLengthObjective>(si);
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
     pdef->setOptimizationObjective(objective);
   }
