@@ -19,7 +19,10 @@ ArmPose forwardKinematics(const Arm& arm, const ArmConfig& q) {
 }
 
 std::array<Capsule, 2> linkCapsules(const Arm& arm, const ArmConfig& q) {
-  const ArmPose pose = forwardKinematics(arm, q);
+  return linkCapsules(arm, forwardKinematics(arm, q));
+}
+
+std::array<Capsule, 2> linkCapsules(const Arm& arm, const ArmPose& pose) {
   const double radius = 0.5 * arm.linkWidth;
   return {Capsule{pose.base, pose.elbow, radius}, Capsule{pose.elbow, pose.wrist, radius}};
 }

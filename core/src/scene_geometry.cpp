@@ -64,14 +64,24 @@ bool SceneGeometry::objectPlacementFree(int object, const Pose2& pose,
 }
 
 bool SceneGeometry::armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const {
+  if (!armsMayMeet(a, b)) return false;
+  return armsCollide(a, forwardKinematics(scene_.arms[a], qa), b,
+                     forwardKinematics(scene_.arms[b], qb));
+}
+
+bool SceneGeometry::armsMayMeet(int a, int b) const {
   const Arm& armA = scene_.arms[a];
   const Arm& armB = scene_.arms[b];
   // Bases farther apart than both reaches plus the link widths can never meet.
   const double reach = armA.link1 + armA.link2 + armB.link1 + armB.link2 +
                        0.5 * (armA.linkWidth + armB.linkWidth) + 2.0 * clearance_;
-  if ((armA.base - armB.base).squaredNorm() > reach * reach) return false;
-  auto linksA = linkCapsules(armA, qa);
-  const auto linksB = linkCapsules(armB, qb);
+  return (armA.base - armB.base).squaredNorm() <= reach * reach;
+}
+
+bool SceneGeometry::armsCollide(int a, const ArmPose& pa, int b, const ArmPose& pb) const {
+  if (!armsMayMeet(a, b)) return false;
+  auto linksA = linkCapsules(scene_.arms[a], pa);
+  const auto linksB = linkCapsules(scene_.arms[b], pb);
   for (auto& la : linksA) {
     la.radius += 2.0 * clearance_;  // both arms may be moving: they keep 2c
     for (const auto& lb : linksB)

@@ -296,22 +296,27 @@ bool MotionParallelizer::respectsOrder(const Schedule& schedule) {
 bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, double to) const {
   const Scene& scene = geometry_->scene();
   const ScheduleTimeline timeline(schedule);
-  const auto clear = [&](double t, const WorldState& s) {
-    for (int a = 0; a < static_cast<int>(scene.arms.size()); ++a) {
-      const bool aMoves = timeline.armMovesAt(a, t);
-      for (int b = a + 1; b < static_cast<int>(scene.arms.size()); ++b)
-        if ((aMoves || timeline.armMovesAt(b, t)) &&
-            geometry_->armsCollide(a, s.arms[a], b, s.arms[b])) {
+  // What moves at t, asked once per body and sample (not once per pair: with many objects the
+  // pair loop asked the timeline n^2 times).
+  const int armCount = static_cast<int>(scene.arms.size());
+  const int objectCount = static_cast<int>(scene.objects.size());
+  std::vector<char> armMoves(armCount), objectMoves(objectCount);
+  const auto clear = [&](double t, const WorldState& s, const std::vector<ArmPose>& arms) {
+    for (int a = 0; a < armCount; ++a) armMoves[a] = timeline.armMovesAt(a, t);
+    for (int a = 0; a < armCount; ++a)
+      for (int b = a + 1; b < armCount; ++b)
+        if ((armMoves[a] || armMoves[b]) && geometry_->armsCollide(a, arms[a], b, arms[b]))
           return false;
-        }
-    }
-    for (int o = 0; o < static_cast<int>(scene.objects.size()); ++o) {
-      const bool oMoves = timeline.objectMovesAt(o, t);
-      for (int p = 0; p < static_cast<int>(scene.objects.size()); ++p) {
-        if (p == o) continue;
-        const bool pMoves = timeline.objectMovesAt(p, t);
-        if (!oMoves || (pMoves && p < o)) continue;  // each pair once, the moving object first
-        if (geometry_->objectsCollide(o, s.objects[o], p, s.objects[p], pMoves)) return false;
+    bool anyObjectMoves = false;
+    for (int o = 0; o < objectCount; ++o)
+      anyObjectMoves |= (objectMoves[o] = timeline.objectMovesAt(o, t)) != 0;
+    if (!anyObjectMoves) return true;
+    for (int o = 0; o < objectCount; ++o) {
+      if (!objectMoves[o]) continue;
+      for (int p = 0; p < objectCount; ++p) {
+        if (p == o || (objectMoves[p] && p < o)) continue;  // each pair once, the moving first
+        if (geometry_->objectsCollide(o, s.objects[o], p, s.objects[p], objectMoves[p] != 0))
+          return false;
       }
     }
     return true;
@@ -324,24 +329,35 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
   std::sort(times.begin(), times.end());
 
   // Depth-first bisection of each interval until nothing moves more than one step. States are
-  // poses only (no holds), filled in place.
-  std::vector<WorldState> scratch(41);
-  const std::function<bool(double, const WorldState&, double, const WorldState&, int)> bisect =
-      [&](double ta, const WorldState& a, double tb, const WorldState& b, int depth) {
-        if (depth > 40 || largestDisplacement(scene, a, b) <= step_) return true;
+  // poses only (no holds), filled in place, with each arm's forward kinematics.
+  struct Posed {
+    WorldState state;
+    std::vector<ArmPose> arms;
+  };
+  const auto pose = [&](double t, Posed& p) {
+    timeline.posesAt(t, p.state);
+    p.arms.resize(armCount);
+    for (int a = 0; a < armCount; ++a)
+      p.arms[a] = forwardKinematics(scene.arms[a], p.state.arms[a]);
+  };
+  std::vector<Posed> scratch(41);
+  const std::function<bool(double, const Posed&, double, const Posed&, int)> bisect =
+      [&](double ta, const Posed& a, double tb, const Posed& b, int depth) {
+        if (depth > 40 || largestDisplacement(scene, a.state, a.arms, b.state, b.arms) <= step_)
+          return true;
         const double tm = 0.5 * (ta + tb);
-        WorldState& mid = scratch[depth];
-        timeline.posesAt(tm, mid);
-        if (!clear(tm, mid)) return false;
+        Posed& mid = scratch[depth];
+        pose(tm, mid);
+        if (!clear(tm, mid.state, mid.arms)) return false;
         return bisect(ta, a, tm, mid, depth + 1) && bisect(tm, mid, tb, b, depth + 1);
       };
-  WorldState previous, next;
-  timeline.posesAt(times.front(), previous);
-  if (!clear(times.front(), previous)) return false;
+  Posed previous, next;
+  pose(times.front(), previous);
+  if (!clear(times.front(), previous.state, previous.arms)) return false;
   for (std::size_t i = 1; i < times.size(); ++i) {
     if (times[i] - times[i - 1] < kTimeSlack) continue;
-    timeline.posesAt(times[i], next);
-    if (!clear(times[i], next)) return false;
+    pose(times[i], next);
+    if (!clear(times[i], next.state, next.arms)) return false;
     if (!bisect(times[i - 1], previous, times[i], next, 0)) return false;
     std::swap(previous, next);
   }

@@ -168,6 +168,24 @@ std::vector<PlanEvent> Schedule::planEvents() const {
   return out;
 }
 
+namespace {
+
+/// The largest displacement of a vertex of `polygon` between poses a and b.
+double polygonDisplacement(const Polygon& polygon, const Pose2& pa, const Pose2& pb) {
+  if (pa.x == pb.x && pa.y == pb.y && pa.theta == pb.theta) return 0.0;
+  const double ca = std::cos(pa.theta), sa = std::sin(pa.theta);
+  const double cb = std::cos(pb.theta), sb = std::sin(pb.theta);
+  double largest = 0.0;
+  for (const auto& v : polygon.vertices) {
+    const double dx = (cb - ca) * v.x() - (sb - sa) * v.y() + (pb.x - pa.x);
+    const double dy = (sb - sa) * v.x() + (cb - ca) * v.y() + (pb.y - pa.y);
+    largest = std::max(largest, std::hypot(dx, dy));
+  }
+  return largest;
+}
+
+}  // namespace
+
 double largestDisplacement(const Scene& scene, const WorldState& a, const WorldState& b) {
   // Bodies that did not move are skipped: most are still most of the time, and this runs for
   // every span the samplings bisect.
@@ -178,18 +196,24 @@ double largestDisplacement(const Scene& scene, const WorldState& a, const WorldS
     const ArmPose pb = forwardKinematics(scene.arms[i], b.arms[i]);
     largest = std::max({largest, (pa.elbow - pb.elbow).norm(), (pa.wrist - pb.wrist).norm()});
   }
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const Pose2& pa = a.objects[i];
-    const Pose2& pb = b.objects[i];
-    if (pa.x == pb.x && pa.y == pb.y && pa.theta == pb.theta) continue;
-    const double ca = std::cos(pa.theta), sa = std::sin(pa.theta);
-    const double cb = std::cos(pb.theta), sb = std::sin(pb.theta);
-    for (const auto& v : scene.objects[i].polygon.vertices) {
-      const double dx = (cb - ca) * v.x() - (sb - sa) * v.y() + (pb.x - pa.x);
-      const double dy = (sb - sa) * v.x() + (cb - ca) * v.y() + (pb.y - pa.y);
-      largest = std::max(largest, std::hypot(dx, dy));
-    }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    largest = std::max(largest,
+                       polygonDisplacement(scene.objects[i].polygon, a.objects[i], b.objects[i]));
+  return largest;
+}
+
+double largestDisplacement(const Scene& scene, const WorldState& a,
+                           const std::vector<ArmPose>& aArms, const WorldState& b,
+                           const std::vector<ArmPose>& bArms) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < scene.arms.size(); ++i) {
+    if (a.arms[i] == b.arms[i]) continue;
+    largest = std::max({largest, (aArms[i].elbow - bArms[i].elbow).norm(),
+                        (aArms[i].wrist - bArms[i].wrist).norm()});
   }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i)
+    largest = std::max(largest,
+                       polygonDisplacement(scene.objects[i].polygon, a.objects[i], b.objects[i]));
   return largest;
 }
 

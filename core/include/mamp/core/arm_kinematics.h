@@ -27,6 +27,8 @@ ArmPose forwardKinematics(const Arm& arm, const ArmConfig& q);
 
 /// The two links as capsules of the arm's link width.
 std::array<Capsule, 2> linkCapsules(const Arm& arm, const ArmConfig& q);
+/// The same from the arm's forward kinematics, already computed.
+std::array<Capsule, 2> linkCapsules(const Arm& arm, const ArmPose& pose);
 
 /// True when the wrist can be put on `point` (|l1 - l2| <= distance from base <= l1 + l2).
 bool canReach(const Arm& arm, const Vec2& point);

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "mamp/core/arm_kinematics.h"
 #include "mamp/core/collision.h"
 #include "mamp/core/scene.h"
 
@@ -54,6 +55,10 @@ class SceneGeometry {
                            const std::vector<ObjectPlacement>& world) const;
 
   bool armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const;
+  /// The same from the arms' forward kinematics, already computed.
+  bool armsCollide(int a, const ArmPose& pa, int b, const ArmPose& pb) const;
+  /// False when arms a and b stand too far apart for their links ever to meet.
+  bool armsMayMeet(int a, int b) const;
   /// Index of the first other arm (configurations in `arms`, one per scene arm) that arm `a` at
   /// `qa` collides with, or -1. Arms flagged in `ignore` (if given) are skipped.
   int firstArmHit(int a, const ArmConfig& qa, const std::vector<ArmConfig>& arms,

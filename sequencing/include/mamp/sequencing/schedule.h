@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "mamp/core/arm_kinematics.h"
 #include "mamp/core/scene.h"
 #include "mamp/sequencing/manipulation_path.h"
 #include "mamp/sequencing/plan.h"
@@ -117,5 +118,10 @@ Plan planOf(const Scene& scene, const Schedule& schedule, const std::vector<int>
 
 /// Largest displacement of any arm-link or object point between two world states.
 double largestDisplacement(const Scene& scene, const WorldState& a, const WorldState& b);
+/// The same, given each arm's forward kinematics at a and at b (for callers that bisect: each
+/// state is then posed once, not once per interval it bounds).
+double largestDisplacement(const Scene& scene, const WorldState& a,
+                           const std::vector<ArmPose>& aArms, const WorldState& b,
+                           const std::vector<ArmPose>& bArms);
 
 }  // namespace mamp::sequencing
