@@ -36,10 +36,7 @@ Scene randomWorld(unsigned seed, int obstacles) {
     const double turn = kTwoPi * unit(rng);
     std::vector<double> angles;
     for (int i = 0; i < sides; ++i) angles.push_back(kTwoPi * unit(rng));
-    std::sort(angles.begin(), angles.end());
-    Polygon polygon;
-    for (double a : angles)
-      polygon.vertices.push_back(center + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), turn));
+    const Polygon polygon = polygonOnEllipse(center, rx, ry, turn, angles);
     if (exact::polygonDefect(polygon) || exact::polygonsIntersect(polygon, keepStart) ||
         exact::polygonsIntersect(polygon, keepGoal))
       continue;

@@ -104,4 +104,13 @@ bool containsPoint(const Polygon& polygon, const Vec2& point) {
   return winding != 0;
 }
 
+Polygon polygonOnEllipse(const Vec2& centre, double rx, double ry, double turn,
+                         std::vector<double> angles) {
+  std::sort(angles.begin(), angles.end());
+  Polygon polygon;
+  for (double a : angles)
+    polygon.vertices.push_back(centre + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), turn));
+  return polygon;
+}
+
 }  // namespace mamp

@@ -28,11 +28,7 @@ Polygon randomConvex(std::mt19937& rng, const Vec2& centre, double size) {
   const double turn = kTwoPi * unit(rng);
   std::vector<double> angles;
   for (int i = 0; i < sides; ++i) angles.push_back(kTwoPi * unit(rng));
-  std::sort(angles.begin(), angles.end());
-  Polygon polygon;
-  for (double a : angles)
-    polygon.vertices.push_back(centre + rotate(Vec2(rx * std::cos(a), ry * std::sin(a)), turn));
-  return polygon;
+  return polygonOnEllipse(centre, rx, ry, turn, angles);
 }
 
 Polygon lShape(const Vec2& at, double w, double h, double t, double turn) {

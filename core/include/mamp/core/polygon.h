@@ -43,4 +43,10 @@ bool isConvex(const Polygon& polygon, double tolerance = 1e-12);
 /// Point-in-polygon by winding; points on the boundary count as inside.
 bool containsPoint(const Polygon& polygon, const Vec2& point);
 
+/// The convex polygon whose vertices lie on the ellipse of half-axes rx and ry about `centre`,
+/// turned by `turn`, at the parameter `angles` (any order: they are sorted). Random worlds draw
+/// the angles; three or more distinct ones give a convex, counter-clockwise polygon.
+Polygon polygonOnEllipse(const Vec2& centre, double rx, double ry, double turn,
+                         std::vector<double> angles);
+
 }  // namespace mamp
