@@ -12,7 +12,8 @@ set(mamp_public_headers_core
   object_space.h planning_spaces.h polygon.h preliminary_checks.h rigid_body_workspace.h scene.h
   scene_generator.h scene_geometry.h scene_loader.h yaml_reader.h)
 set(mamp_public_headers_planners
-  cell_validity.h grid_potential.h path_check.h path_query.h planner_registry.h planner_spec.h
+  cell_validity.h grid_potential.h path_check.h path_length_objective.h path_query.h
+  planner_registry.h planner_spec.h
   planning_config.h plugin_loader.h potential_field.h state_grid.h)
 set(mamp_public_headers_sequencing
   manipulation_path.h manipulation_sequencer.h motion_parallelizer.h pipeline.h pipeline_config.h

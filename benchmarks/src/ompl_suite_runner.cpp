@@ -94,8 +94,10 @@ ob::OptimizationObjectivePtr objectiveFor(const Suite& suite, const ob::SpaceInf
   if (objective && suite.objectiveThreshold)
     objective->setCostThreshold(ob::Cost(*suite.objectiveThreshold));
   if (!objective && suite.firstSolution) {
-    // A plain path-length objective whose threshold any path meets: anytime planners stop at
-    // their first solution instead of spending the whole time limit improving it.
+    // Path length (with mamp's informed sampler: path_length_objective.h) at a threshold any
+    // path meets: anytime planners stop at their first solution instead of spending the whole
+    // time limit improving it. Without first_solution there is no objective at all, as in
+    // OMPL.app: each planner builds its own default (PRM's, for one, stops at a first solution).
     objective = std::make_shared<planners::PathLengthObjective>(si);
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   }

@@ -1,6 +1,5 @@
 #include "mamp/bench/random_world.h"
 
-#include <cmath>
 #include <random>
 
 #include "mamp/core/exact_geometry.h"

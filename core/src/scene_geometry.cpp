@@ -64,7 +64,7 @@ bool SceneGeometry::objectPlacementFree(int object, const Pose2& pose,
 }
 
 bool SceneGeometry::armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const {
-  if (!armsMayMeet(a, b)) return false;
+  if (!armsMayMeet(a, b)) return false;  // before any kinematics
   return armsCollide(a, forwardKinematics(scene_.arms[a], qa), b,
                      forwardKinematics(scene_.arms[b], qb));
 }
@@ -75,7 +75,7 @@ bool SceneGeometry::armsMayMeet(int a, int b) const {
   // Bases farther apart than both reaches plus the link widths can never meet.
   const double reach = armA.link1 + armA.link2 + armB.link1 + armB.link2 +
                        0.5 * (armA.linkWidth + armB.linkWidth) + 2.0 * clearance_;
-  return (armA.base - armB.base).squaredNorm() <= reach * reach;
+  return !((armA.base - armB.base).squaredNorm() > reach * reach);
 }
 
 bool SceneGeometry::armsCollide(int a, const ArmPose& pa, int b, const ArmPose& pb) const {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/ProblemDefinition.h>
@@ -28,8 +30,7 @@ class NoFalseLowerBoundSampler : public ob::InformedSampler {
     return inner_->sampleUniform(state, maxCost);
   }
   bool sampleUniform(ob::State* state, const ob::Cost& minCost, const ob::Cost& maxCost) override {
-    if (!opt_->isCostBetterThan(ob::Cost(leastCost_), minCost))
-      return inner_->sampleUniform(state, maxCost);
+    if (excludesNothing(minCost)) return inner_->sampleUniform(state, maxCost);
     return inner_->sampleUniform(state, minCost, maxCost);
   }
   bool hasInformedMeasure() const override { return inner_->hasInformedMeasure(); }
@@ -37,6 +38,8 @@ class NoFalseLowerBoundSampler : public ob::InformedSampler {
     return inner_->getInformedMeasure(currentCost);
   }
   double getInformedMeasure(const ob::Cost& minCost, const ob::Cost& maxCost) const override {
+    // The measure of what is sampled: the same rule (BIT*'s just-in-time sample counts use it).
+    if (excludesNothing(minCost)) return inner_->getInformedMeasure(maxCost);
     return inner_->getInformedMeasure(minCost, maxCost);
   }
   ob::Cost heuristicSolnCost(const ob::State* state) const override {
@@ -44,6 +47,10 @@ class NoFalseLowerBoundSampler : public ob::InformedSampler {
   }
 
  private:
+  bool excludesNothing(const ob::Cost& minCost) const {
+    return !opt_->isCostBetterThan(ob::Cost(leastCost_), minCost);
+  }
+
   /// The least heuristic cost from a start to a goal, with a relative margin for rounding: any
   /// lower bound at or below it excludes no state a solution could pass through.
   double leastPossibleCost(const ob::ProblemDefinition& problem) const {

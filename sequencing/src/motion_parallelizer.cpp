@@ -308,8 +308,10 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
         if ((armMoves[a] || armMoves[b]) && geometry_->armsCollide(a, arms[a], b, arms[b]))
           return false;
     bool anyObjectMoves = false;
-    for (int o = 0; o < objectCount; ++o)
-      anyObjectMoves |= (objectMoves[o] = timeline.objectMovesAt(o, t)) != 0;
+    for (int o = 0; o < objectCount; ++o) {
+      objectMoves[o] = timeline.objectMovesAt(o, t);
+      anyObjectMoves = anyObjectMoves || objectMoves[o];
+    }
     if (!anyObjectMoves) return true;
     for (int o = 0; o < objectCount; ++o) {
       if (!objectMoves[o]) continue;

@@ -52,10 +52,11 @@ int samplesInsideTheEllipse(const ob::OptimizationObjectivePtr& objective,
 
 TEST(PathLengthObjective, SamplesAroundTheStartGoalSegmentWhenTheGoalIsTurned) {
   ompl::RNG::setSeed(7);
-  // The corridor's goal is turned a quarter turn from its start: the ellipse is 4 wide.
+  // The corridor's goal is turned a quarter turn from its start: the ellipse's half-axes are 5.9
+  // and 2.1 (its major axis is the SE(2) distance, 10.94 + 0.5 * pi / 2).
   const auto q = test::makeObjectQuery("tests/data/scenes/corridor.yaml", "block");
-  // About a tenth of the workspace lies inside the ellipse.
-  EXPECT_GT(samplesInsideTheEllipse(std::make_shared<PathLengthObjective>(q.si), q), 50);
+  // It covers about half of the 12 x 6 workspace: about 1000 of the 2000 uniform draws.
+  EXPECT_GT(samplesInsideTheEllipse(std::make_shared<PathLengthObjective>(q.si), q), 500);
   // The premise of the workaround: OMPL's own sampler, measuring cost on x-y only, refuses every
   // state there for that lower bound. (If OMPL's sampler learns SE(2) costs, this fails: the
   // workaround may then go.)
