@@ -8,7 +8,6 @@ usage: exported_page_test.py MAMP SOURCE_DIR OUT_DIR"""
 import json
 import os
 import re
-import sys
 import time
 
 from selenium.webdriver.common.by import By
@@ -85,8 +84,4 @@ def main(mamp, source_dir, out_dir):
 
 
 if __name__ == "__main__":
-    try:
-        main(*sys.argv[1:4])
-    except mb.Failure as failure:
-        print(f"FAILED: {failure}", file=sys.stderr)
-        sys.exit(1)
+    mb.run_test(main)

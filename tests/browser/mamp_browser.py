@@ -7,6 +7,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import time
 
@@ -176,3 +177,13 @@ def remove(path):
 def environment_ok():
     missing = [p for p in (CHROMEDRIVER, CHROMIUM) if not os.path.exists(p)]
     check(not missing, f"missing {missing}: run scripts/install-deps.sh")
+
+
+def run_test(main):
+    """Runs a browser test's main(mamp, source_dir, out_dir) from the command line: exit 1 with
+    the reason on a failure."""
+    try:
+        main(*sys.argv[1:4])
+    except Failure as failure:
+        print(f"FAILED: {failure}", file=sys.stderr)
+        sys.exit(1)

@@ -9,7 +9,6 @@ usage: viewer_scenario_test.py MAMP SOURCE_DIR OUT_DIR"""
 
 import math
 import os
-import sys
 import time
 
 import yaml
@@ -186,8 +185,4 @@ def main(mamp, source_dir, out_dir):
 
 
 if __name__ == "__main__":
-    try:
-        main(*sys.argv[1:4])
-    except mb.Failure as failure:
-        print(f"FAILED: {failure}", file=sys.stderr)
-        sys.exit(1)
+    mb.run_test(main)
