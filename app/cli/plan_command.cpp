@@ -19,6 +19,10 @@ namespace {
 
 using namespace mamp::sequencing;
 
+// Past this many, a failed search's rejections are counted, not listed: a large scene can have
+// tens of thousands, and the first ones (deepest steps, the proofs replays point to) say most.
+constexpr std::size_t kRejectionsListed = 200;
+
 std::string names(const Scene& scene, const std::vector<int>& arms) {
   std::string text;
   for (int a : arms) text += (text.empty() ? "" : ", ") + scene.arms[a].name;
@@ -64,17 +68,24 @@ class PlanCommand : public Command {
                              "infeasible\n"
                            : "no plan found: every manipulation sequence fails, but not every "
                              "failure is proved (a plan may exist)\n");
-      for (const auto& r : result.rejections) {
-        std::cout << "  " << (r.proved ? "[proved]    " : "[not found] ") << r.sequences
-                  << (r.sequences == 1 ? " sequence " : " sequences ");
+      // A replay names earlier rejections by their number, so the list is numbered.
+      for (std::size_t k = 0; k < result.rejections.size(); ++k) {
+        const auto& r = result.rejections[k];
+        if (k == kRejectionsListed) {
+          std::cout << "  ... and " << result.rejections.size() - k << " more rejections\n";
+          break;
+        }
+        std::cout << "  " << k + 1 << ". " << (r.proved ? "[proved]    " : "[not found] ")
+                  << r.sequences << (r.sequences == 1 ? " sequence " : " sequences ");
         if (!r.suffix.empty()) {
           std::cout << "ending ";
           for (std::size_t i = 0; i < r.suffix.size(); ++i)
             std::cout << (i ? ", " : "") << scene.objects[r.suffix[i]].name;
           std::cout << " ";
         }
-        std::cout << "fail at " << toString(r.stage) << ": "
-                  << pipeline.describeStep(r.object, r.atGoal) << ": " << r.reason << "\n";
+        // A replay's proof may mix stages: its line names none.
+        std::cout << (r.isReplay() ? "fail: " : "fail at " + std::string(toString(r.stage)) + ": ")
+                  << pipeline.describeRejected(r) << ": " << r.reason << "\n";
       }
       return exists ? kNoPlan : kNoPlanFound;
     }

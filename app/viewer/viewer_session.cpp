@@ -142,7 +142,7 @@ json ViewerSession::plan(const json& request) {
     answer["rejections"].push_back({{"sequences", r.sequences},
                                     {"ending", suffix},
                                     {"stage", toString(r.stage)},
-                                    {"step", pipeline.describeStep(r.object, r.atGoal)},
+                                    {"step", pipeline.describeRejected(r)},
                                     {"reason", r.reason},
                                     {"proved", r.proved}});
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace mamp::sequencing {
 
@@ -89,10 +90,7 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
   const std::vector<int> after(suffix.rbegin(), suffix.rend());
   if (const auto dead = deadSets_.find(remaining); dead != deadSets_.end()) {
     stats_.sequencesConsidered += factorial(countOf(remaining));
-    for (Rejection r : dead->second) {  // the same failures, now under this suffix
-      r.suffix.insert(r.suffix.end(), after.begin(), after.end());
-      rejections_.push_back(std::move(r));
-    }
+    rejections_.push_back(replay(remaining, dead->second, after));
     return {};
   }
   const std::size_t firstRejection = rejections_.size();
@@ -131,11 +129,35 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
                              perChoice - std::min(perChoice, rejectedBelow), failed.proved});
     }
   }
-  std::vector<Rejection> proof(rejections_.begin() + static_cast<std::ptrdiff_t>(firstRejection),
-                               rejections_.end());
-  for (Rejection& r : proof) r.suffix.resize(r.suffix.size() - after.size());
-  deadSets_[remaining] = std::move(proof);
+  DeadSet dead{firstRejection, rejections_.size(), true, Stage::Sequencing};
+  for (std::size_t i = dead.proofBegin; i < dead.proofEnd; ++i) {
+    dead.proved = dead.proved && rejections_[i].proved;
+    if (rejections_[i].stage == Stage::ArmPlanning) dead.stage = Stage::ArmPlanning;
+  }
+  deadSets_[remaining] = dead;
   return {};
+}
+
+Rejection ManipulationSequencer::replay(ObjectSet remaining, const DeadSet& dead,
+                                        const std::vector<int>& after) const {
+  if (dead.proofEnd - dead.proofBegin == 1) {
+    // A one-step proof says more as itself: the same failed step, under this suffix.
+    Rejection r = rejections_[dead.proofBegin];
+    r.suffix.resize(r.suffix.size() - static_cast<std::size_t>(objectCount_ - countOf(remaining)));
+    r.suffix.insert(r.suffix.end(), after.begin(), after.end());
+    return r;
+  }
+  Rejection r;
+  r.suffix = after;
+  r.stage = dead.stage;
+  r.reason = "no order of them is valid, as rejections " + std::to_string(dead.proofBegin + 1) +
+             " to " + std::to_string(dead.proofEnd) + " showed";
+  r.sequences = factorial(countOf(remaining));
+  r.proved = dead.proved;
+  r.deadSet = remaining;
+  r.proofBegin = dead.proofBegin;
+  r.proofEnd = dead.proofEnd;
+  return r;
 }
 
 bool allProved(const std::vector<Rejection>& rejections) {

@@ -30,18 +30,32 @@ std::vector<ObjectPlacement> ManipulationPipeline::worldFor(int object, ObjectSe
   return world;
 }
 
+namespace {
+
+/// "{OBJ_1, OBJ_3}", in scene order.
+std::string namesOf(const Scene& scene, ObjectSet set) {
+  std::string text = "{";
+  bool first = true;
+  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
+    if (!(set & (ObjectSet{1} << i))) continue;
+    text += (first ? "" : ", ") + scene.objects[i].name;
+    first = false;
+  }
+  return text + "}";
+}
+
+}  // namespace
+
 std::string ManipulationPipeline::describeStep(int object, ObjectSet atGoal) const {
   const Scene& scene = geometry_->scene();
   std::string text = scene.objects[object].name + " with ";
   if (atGoal == 0) return text + "every other object at its initial pose";
-  text += "{";
-  bool first = true;
-  for (int i = 0; i < static_cast<int>(scene.objects.size()); ++i) {
-    if (!(atGoal & (ObjectSet{1} << i))) continue;
-    text += (first ? "" : ", ") + scene.objects[i].name;
-    first = false;
-  }
-  return text + "} at their goals";
+  return text + namesOf(scene, atGoal) + " at their goals";
+}
+
+std::string ManipulationPipeline::describeRejected(const Rejection& rejection) const {
+  if (rejection.isReplay()) return namesOf(geometry_->scene(), rejection.deadSet) + " placed first";
+  return describeStep(rejection.object, rejection.atGoal);
 }
 
 StepVerdict ManipulationPipeline::objectStep(int object, ObjectSet atGoal) {

@@ -52,6 +52,24 @@ TEST(CliPlan, ExitsOneWithTheReasonWhenNoPlanExists) {
   EXPECT_NE(result.output.find("[proved]"), std::string::npos);
 }
 
+TEST(CliPlan, ADeadSetMetAgainIsListedOnceAsAReplayOfItsProof) {
+  // BLOCK's goal is sealed: every one of the 24 sequences fails at BLOCK's step. {BLOCK, C} is
+  // shown dead under "B, A" last (rejections 3 and 4), then met again under "A, B".
+  const auto result =
+      runMamp("plan " + sourcePath("tests/data/scenes/sealed_goal_among_others.yaml"));
+  EXPECT_EQ(result.exitCode, 1) << result.output;
+  EXPECT_NE(result.output.find("24 sequences considered"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("no plan exists"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("  3. [proved]    1 sequence ending B, A fail at sequencing: BLOCK "
+                               "with {C} at their goals"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("  8. [proved]    2 sequences ending A, B fail: {BLOCK, C} placed "
+                               "first: no order of them is valid, as rejections 3 to 4 showed"),
+            std::string::npos)
+      << result.output;
+}
+
 TEST(CliPlan, ExitsFiveWhenNoPlanIsFoundButNotEveryFailureIsProved) {
   // RRTConnect cannot prove that BLOCK's sealed goal is out of reach; it only times out.
   const auto result = runMamp("plan " + scene("no_solution.yaml") + " --config " +

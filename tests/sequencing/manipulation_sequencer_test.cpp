@@ -106,12 +106,15 @@ class Harness {
 
   ManipulationSequencer& seq() { return sequencer_; }
   const SequencingStats& stats() const { return sequencer_.stats(); }
+  /// Which failed object steps are proofs (none unless set).
+  void setProved(Oracle proved) { proved_ = std::move(proved); }
 
   std::vector<Step> objectCalls;
   std::vector<Step> armCalls;
   std::vector<Sequence> handedOn;  // sequences given to the arm stage, in order
 
  private:
+  Oracle proved_;
   void checkStep(int o, ObjectSet s) const {
     EXPECT_GE(o, 0);
     EXPECT_LT(o, n_);
@@ -123,7 +126,7 @@ class Harness {
     objectCalls.push_back({o, s});
     const bool ok = objectOk_(o, s);
     objectVerdicts_[{o, s}] = ok;
-    return {ok, ok ? "" : reasonFor("object", o, s)};
+    return {ok, ok ? "" : reasonFor("object", o, s), !ok && proved_ && proved_(o, s)};
   }
   StepVerdict armStep(int o, ObjectSet s) {
     checkStep(o, s);
@@ -198,12 +201,38 @@ std::optional<std::pair<std::size_t, Stage>> bruteForceClassify(const Sequence& 
 
 bool inGroup(const Rejection& r, const Sequence& s) {
   const std::size_t n = s.size();
+  if (r.isReplay()) {  // s ends with the suffix and starts with the dead set, in any order
+    if (r.suffix.size() > n) return false;
+    const auto split = s.end() - static_cast<std::ptrdiff_t>(r.suffix.size());
+    return std::equal(r.suffix.begin(), r.suffix.end(), split) &&
+           setOf(Sequence(s.begin(), split)) == r.deadSet;
+  }
   if (r.suffix.size() + 1 > n) return false;
   const std::size_t k = n - r.suffix.size() - 1;  // where `object` sits
   if (!std::equal(r.suffix.begin(), r.suffix.end(), s.begin() + static_cast<std::ptrdiff_t>(k) + 1))
     return false;
   return s[k] == r.object &&
          setOf(Sequence(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(k))) == r.atGoal;
+}
+
+/// The failed step behind `r` for `s`: `r` itself, or for a replay the step rejection in its
+/// proof that covers `s` once the proof's own suffix replaces `s`'s (followed through nested
+/// replays). Null when not exactly one rejection of the proof covers it.
+const Rejection* stepBehind(const std::vector<Rejection>& all, const Rejection& r,
+                            const Sequence& s) {
+  if (!r.isReplay()) return &r;
+  const std::size_t after = r.suffix.size();
+  const Rejection& first = all[r.proofBegin];
+  Sequence moved(s.begin(), s.end() - static_cast<std::ptrdiff_t>(after));
+  moved.insert(moved.end(), first.suffix.end() - static_cast<std::ptrdiff_t>(after),
+               first.suffix.end());
+  const Rejection* covering = nullptr;
+  for (std::size_t i = r.proofBegin; i < r.proofEnd; ++i) {
+    if (!inGroup(all[i], moved)) continue;
+    if (covering) return nullptr;
+    covering = &all[i];
+  }
+  return covering ? stepBehind(all, *covering, moved) : nullptr;
 }
 
 template <typename T>
@@ -276,7 +305,44 @@ void checkRunInvariants(int n, Harness& h, const std::optional<Sequence>& found,
   // The rejections describe real failures and, between them, every sequence decided but the one
   // found: their counts add up to the sequences considered (n! when nothing works).
   std::uint64_t rejected = 0;
-  for (const Rejection& r : h.seq().rejections()) {
+  const std::vector<Rejection>& all = h.seq().rejections();
+  for (std::size_t index = 0; index < all.size(); ++index) {
+    const Rejection& r = all[index];
+    if (r.isReplay()) {
+      EXPECT_EQ(r.object, -1);
+      EXPECT_EQ(setOf(r.suffix) & r.deadSet, 0u);
+      EXPECT_EQ(setOf(r.suffix) | r.deadSet, allOf(n));
+      EXPECT_FALSE(hasDuplicates(r.suffix));
+      EXPECT_EQ(r.sequences, factorial(__builtin_popcountll(r.deadSet)));
+      ASSERT_LT(r.proofBegin + 1, r.proofEnd);  // one-step proofs are replayed as the step
+      ASSERT_LE(r.proofEnd, index);             // it points back, never forward
+      EXPECT_EQ(r.reason, "no order of them is valid, as rejections " +
+                              std::to_string(r.proofBegin + 1) + " to " +
+                              std::to_string(r.proofEnd) + " showed");
+      // The proof: rejections of the same dead set, under one other suffix, that add up to it.
+      const std::size_t after = r.suffix.size();
+      const Rejection& first = all[r.proofBegin];
+      ASSERT_GE(first.suffix.size(), after);
+      const Sequence proofSuffix(first.suffix.end() - static_cast<std::ptrdiff_t>(after),
+                                 first.suffix.end());
+      EXPECT_NE(proofSuffix, r.suffix);
+      std::uint64_t proofSequences = 0;
+      bool proofProved = true, proofHasArm = false;
+      for (std::size_t i = r.proofBegin; i < r.proofEnd; ++i) {
+        const Rejection& p = all[i];
+        ASSERT_GE(p.suffix.size(), after);
+        EXPECT_TRUE(std::equal(proofSuffix.begin(), proofSuffix.end(),
+                               p.suffix.end() - static_cast<std::ptrdiff_t>(after)));
+        proofSequences += p.sequences;
+        proofProved = proofProved && p.proved;
+        proofHasArm = proofHasArm || p.stage == Stage::ArmPlanning;
+      }
+      EXPECT_EQ(proofSequences, r.sequences);
+      EXPECT_EQ(r.proved, proofProved);
+      EXPECT_EQ(r.stage, proofHasArm ? Stage::ArmPlanning : Stage::Sequencing);
+      rejected += r.sequences;
+      continue;
+    }
     ASSERT_GE(r.object, 0);
     ASSERT_LT(r.object, n);
     EXPECT_EQ(r.atGoal & bit(r.object), 0u);
@@ -317,8 +383,10 @@ void checkGroupsPartition(int n, const std::vector<Rejection>& rejections,
     const auto first = bruteForceClassify(s, objectOk, kAlways);
     ASSERT_TRUE(first.has_value()) << str(s);
     const Step step = stepsOf(s)[first->first];
-    EXPECT_EQ(groups[0]->object, step.object) << str(s);
-    EXPECT_EQ(groups[0]->atGoal, step.atGoal) << str(s);
+    const Rejection* behind = stepBehind(rejections, *groups[0], s);
+    ASSERT_NE(behind, nullptr) << str(s) << ": its replay's proof does not cover it once";
+    EXPECT_EQ(behind->object, step.object) << str(s);
+    EXPECT_EQ(behind->atGoal, step.atGoal) << str(s);
     EXPECT_EQ(groups[0]->stage, Stage::Sequencing) << str(s);
   }
 }
@@ -509,6 +577,57 @@ TEST(ManipulationSequencerMemo, ADeadSetReachedAgainIsNotReplannedButStillReport
   EXPECT_EQ(rejections[2].sequences, 1u);
   checkRunInvariants(3, h, found, ok, kAlways);
   checkGroupsPartition(3, rejections, found, ok);
+}
+
+TEST(ManipulationSequencerMemo, ADeadSetOfSeveralStepsIsReplayedAsOneRejection) {
+  // Nothing can go first. {2, 3} is found dead under 1-0 last (two rejections: 3 first, then 2
+  // first), then reached again under 0-1 last: one entry stands for both.
+  const Oracle ok = [](int, ObjectSet s) { return s != 0; };
+  Harness h(4, ok, kAlways);
+  h.setProved([](int o, ObjectSet) { return o != 2; });  // only "2 first" is not proved
+  EXPECT_FALSE(h.seq().run().has_value());
+  const auto& rejections = h.seq().rejections();
+  for (const Rejection& r : rejections)
+    if (r.isReplay()) {
+      EXPECT_EQ(r.proved, (r.deadSet & bit(2)) == 0) << r.reason;
+    }
+  const auto replayOf23 =
+      std::find_if(rejections.begin(), rejections.end(), [](const Rejection& r) {
+        return r.isReplay() && r.deadSet == setOf({2, 3});
+      });
+  ASSERT_NE(replayOf23, rejections.end());
+  EXPECT_EQ(replayOf23->suffix, (Sequence{0, 1}));  // 2-3-0-1 and 3-2-0-1
+  EXPECT_EQ(replayOf23->sequences, 2u);
+  ASSERT_EQ(replayOf23->proofEnd - replayOf23->proofBegin, 2u);
+  EXPECT_EQ(rejections[replayOf23->proofBegin].suffix, (Sequence{2, 1, 0}));  // 3-2-1-0
+  EXPECT_EQ(rejections[replayOf23->proofBegin].object, 3);
+  EXPECT_EQ(rejections[replayOf23->proofBegin + 1].suffix, (Sequence{3, 1, 0}));  // 2-3-1-0
+  EXPECT_EQ(rejections[replayOf23->proofBegin + 1].object, 2);
+  checkRunInvariants(4, h, std::nullopt, ok, kAlways);
+  checkGroupsPartition(4, rejections, std::nullopt, ok);
+}
+
+TEST(ManipulationSequencerMemo, RejectionsGrowWithTheSearchNotWithTheSequences) {
+  // Nothing can go first, so every one of the 2^n - 1 sets is dead and reached under many
+  // suffixes. Each explored (object, set) edge leaves at most one rejection, so n 2^(n-1) bound
+  // the list; copying each dead set's proof into every replay grew it like n! (a 16-object scene
+  // ran out of 23 GB).
+  const Oracle ok = [](int, ObjectSet s) { return s != 0; };
+  for (int n = 2; n <= 12; ++n) {
+    SCOPED_TRACE("n=" + std::to_string(n));
+    Harness h(n, ok, kAlways);
+    EXPECT_FALSE(h.seq().run().has_value());
+    const auto& rejections = h.seq().rejections();
+    EXPECT_LE(rejections.size(), static_cast<std::size_t>(n) << (n - 1));
+    std::uint64_t total = 0;
+    for (const Rejection& r : rejections) total += r.sequences;
+    EXPECT_EQ(total, factorial(n));
+    EXPECT_EQ(h.stats().sequencesConsidered, factorial(n));
+    if (n <= 6) {
+      checkRunInvariants(n, h, std::nullopt, ok, kAlways);
+      checkGroupsPartition(n, rejections, std::nullopt, ok);
+    }
+  }
 }
 
 TEST(ManipulationSequencerPruning, AFailedQueryKeepsItsSequencesFromTheArmStage) {

@@ -32,18 +32,28 @@ struct StepVerdict {
   bool proved = false;
 };
 
-/// A group of sequences disqualified by one failed step: every sequence that ends with `suffix`
-/// and puts `object` right after exactly `atGoal`. After a failed run() the groups partition the
-/// n! sequences: `sequences` counts only those not already disqualified by an earlier rejection
-/// (an arm-stage failure found at the end of a subtree counts what that subtree had left).
+/// A group of sequences disqualified together. Either one failed step: every sequence that ends
+/// with `suffix` and puts `object` right after exactly `atGoal`. Or a replay: every sequence that
+/// ends with `suffix` and puts the objects of `deadSet` first, in any order, once rejections
+/// [proofBegin, proofEnd) of the same run have shown that no order of them works (under another
+/// suffix). A replay is one entry however long its proof, so the list grows with the search and
+/// not with the number of suffixes a dead set is reached under. After a failed run() the groups
+/// partition the n! sequences: `sequences` counts only those not already disqualified by an
+/// earlier rejection (an arm-stage failure found at the end of a subtree counts what that subtree
+/// had left).
 struct Rejection {
-  std::vector<int> suffix;  // the objects after `object`, in order (empty when it is last)
-  int object = -1;
+  std::vector<int> suffix;  // the objects after `object` (or `deadSet`), in order
+  int object = -1;          // -1 for a replay
   ObjectSet atGoal = 0;
-  Stage stage = Stage::Sequencing;
+  Stage stage = Stage::Sequencing;  // of a replay: arm planning if any step of its proof is
   std::string reason;
   std::uint64_t sequences = 0;  // how many sequences this disqualified
-  bool proved = false;          // the failed step was proved infeasible
+  bool proved = false;          // the failed step (every step of a replay's proof) was proved
+  ObjectSet deadSet = 0;        // non-zero only for a replay
+  std::size_t proofBegin = 0;   // a replay's proof: indices into the same rejection list
+  std::size_t proofEnd = 0;
+
+  bool isReplay() const { return deadSet != 0; }
 };
 
 /// True when every rejection is a proof: then no sequence can work, and no plan exists.
@@ -105,9 +115,18 @@ class ManipulationSequencer {
   ArmStep armStep_;
   std::map<std::pair<int, ObjectSet>, StepRecord> memo_;
   ArmStageObserver armStageObserver_;
-  // Remaining sets proven to admit no valid order, with the rejections that proved it (their
-  // suffixes relative to the set), replayed whenever the set is reached again.
-  std::map<ObjectSet, std::vector<Rejection>> deadSets_;
+  // A remaining set proven to admit no valid order: where its proof sits in rejections_, and
+  // what a replay of it says.
+  struct DeadSet {
+    std::size_t proofBegin = 0;
+    std::size_t proofEnd = 0;
+    bool proved = false;
+    Stage stage = Stage::Sequencing;
+  };
+  /// The one rejection that stands for `dead` under the suffix `after`.
+  Rejection replay(ObjectSet remaining, const DeadSet& dead, const std::vector<int>& after) const;
+
+  std::map<ObjectSet, DeadSet> deadSets_;
   std::vector<Rejection> rejections_;
   std::optional<std::vector<int>> found_;
   bool ran_ = false;

@@ -65,6 +65,8 @@ class ManipulationPipeline {
 
   /// "OBJ_2 with {OBJ_1, OBJ_3} at their goals".
   std::string describeStep(int object, ObjectSet atGoal) const;
+  /// The step a rejection failed at, or for a replay "{OBJ_1, OBJ_3} placed first".
+  std::string describeRejected(const Rejection& rejection) const;
 
  private:
   StepVerdict objectStep(int object, ObjectSet atGoal);
