@@ -64,10 +64,17 @@ class PlanCommand : public Command {
     if (result.outcome == PipelineResult::Outcome::NoPlanExists ||
         result.outcome == PipelineResult::Outcome::NoPlanFound) {
       const bool exists = result.outcome == PipelineResult::Outcome::NoPlanExists;
-      std::cout << (exists ? "no plan exists: every manipulation sequence fails at a step proved "
-                             "infeasible\n"
-                           : "no plan found: every manipulation sequence fails, but not every "
-                             "failure is proved (a plan may exist)\n");
+      if (exists)
+        std::cout << "no plan exists: every manipulation sequence fails at a step proved "
+                     "infeasible\n";
+      else if (result.searchStopped)
+        std::cout << "no plan found: the search stopped at its time limit (search_time_limit) "
+                     "with "
+                  << result.sequencing.sequencesConsidered
+                  << " sequences decided, none valid (a plan may exist)\n";
+      else
+        std::cout << "no plan found: every manipulation sequence fails, but not every failure "
+                     "is proved (a plan may exist)\n";
       // A replay names earlier rejections by their number, so the list is numbered.
       for (std::size_t k = 0; k < result.rejections.size(); ++k) {
         const auto& r = result.rejections[k];

@@ -131,6 +131,7 @@ json ViewerSession::plan(const json& request) {
       break;
     case PipelineResult::Outcome::NoPlanFound:
       answer["outcome"] = "no_plan_found";
+      answer["search_stopped"] = result.searchStopped;
       break;
     case PipelineResult::Outcome::Planned:
       answer["outcome"] = "planned";
@@ -144,7 +145,8 @@ json ViewerSession::plan(const json& request) {
                                     {"stage", toString(r.stage)},
                                     {"step", pipeline.describeRejected(r)},
                                     {"reason", r.reason},
-                                    {"proved", r.proved}});
+                                    {"proved", r.proved},
+                                    {"replay", r.isReplay()}});
   }
   if (result.plan) {
     const ValidationReport report = validatePlan(scene, *result.plan);

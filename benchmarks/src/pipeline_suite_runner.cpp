@@ -120,6 +120,7 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
     readPipelineConfig(reader, reader.parseFile(), config);
     if (suite.timeLimitGiven) config.planning.timeLimit = suite.timeLimit;
     if (options.timeLimit) config.planning.timeLimit = *options.timeLimit;
+    if (suite.searchTimeLimit) config.searchTimeLimit = *suite.searchTimeLimit;
     config.planning.seed = suite.seed + static_cast<unsigned>(item.run);
     reseed(config.planning.seed);
     planners::validatePlanningConfig(config.planning, scene.workspace);
@@ -160,6 +161,8 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
       record["sequence"] = sequence;
       record["events"] = events;
       if (result.parallelization) record["strategy"] = result.parallelization->strategy;
+    } else if (result.searchStopped) {
+      record["failure"] = "search_time_limit reached";
     } else if (!result.rejections.empty()) {
       const Rejection& last = result.rejections.back();
       record["failure"] = std::string(toString(last.stage)) + ": " + last.reason;

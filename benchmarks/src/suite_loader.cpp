@@ -107,10 +107,11 @@ GeneratedScenes readGenerated(const YamlReader& reader, const YAML::Node& node) 
 Suite loadSuite(const std::string& path) {
   const YamlReader reader(path);
   const YAML::Node root = reader.parseFile();
-  reader.expectMapping(root, "the suite",
-                       {"name", "kind", "runs", "time_limit", "memory_limit", "seed", "simplify",
-                        "first_solution", "warm", "planners", "queries", "random_worlds",
-                        "random_arm_queries", "omplapp", "scenes", "generated", "configs"});
+  reader.expectMapping(
+      root, "the suite",
+      {"name", "kind", "runs", "time_limit", "search_time_limit", "memory_limit", "seed",
+       "simplify", "first_solution", "warm", "planners", "queries", "random_worlds",
+       "random_arm_queries", "omplapp", "scenes", "generated", "configs"});
   Suite suite;
   suite.file = path;
   suite.name = reader.string(reader.require(root, "name", "the suite"), "suite name");
@@ -126,6 +127,11 @@ Suite loadSuite(const std::string& path) {
   if (const auto n = root["time_limit"]) {
     suite.timeLimit = reader.positiveNumber(n, "time_limit (seconds per run)");
     suite.timeLimitGiven = true;
+  }
+  if (const auto n = root["search_time_limit"]) {
+    if (suite.kind != Suite::Kind::Pipeline)
+      reader.fail(n, "search_time_limit bounds a pipeline run; an ompl suite has time_limit");
+    suite.searchTimeLimit = reader.positiveNumber(n, "search_time_limit (seconds per run)");
   }
   if (const auto n = root["memory_limit"])
     suite.memoryLimit = reader.positiveNumber(n, "memory_limit (MB)");

@@ -3,12 +3,14 @@
 # rocks, a quarter of the objects taking two arms, two grasp points per one-arm object). Reports
 # the time per stage, the object queries against the sequencer's bound n 2^(n-1), the makespans
 # and the ratio of parallel to sequential makespan (report.md), and plots time against the object
-# count (scaling.png). A query may take 2 s at most: beyond that it counts as not found.
+# count (scaling.png). A query may take 2 s at most: beyond that it counts as not found. A run's
+# search may take 120 s at most: beyond that it stops and counts as no plan found.
 name: scaling
 kind: pipeline
 runs: 1
 seed: 1
 time_limit: 2.0
+search_time_limit: 120
 generated:
   objects: [2, 4, 6, 8, 12, 16]
   arms: [2, 3, 4]

@@ -71,8 +71,14 @@ std::optional<std::size_t> ManipulationSequencer::armStageFails(const std::vecto
   return std::nullopt;
 }
 
+bool ManipulationSequencer::shouldStop() {
+  if (!stopped_ && stop_ && stop_()) stopped_ = true;
+  return stopped_;
+}
+
 ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet remaining,
                                                                   std::vector<int>& suffix) {
+  if (shouldStop()) return {false, std::nullopt, true};
   if (remaining == 0) {
     std::vector<int> sequence(suffix.rbegin(), suffix.rend());
     ++stats_.sequencesConsidered;
@@ -98,6 +104,7 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
   const std::uint64_t perChoice = factorial(size - 1);
   for (int object = 0; object < objectCount_; ++object) {
     if (!(remaining & (ObjectSet{1} << object))) continue;
+    if (shouldStop()) return {false, std::nullopt, true};
     const ObjectSet atGoal = without(remaining, object);
     const StepVerdict& verdict = objectVerdict(object, atGoal);
     const StepRecord& step = record(object, atGoal);
@@ -115,7 +122,7 @@ ManipulationSequencer::SearchResult ManipulationSequencer::search(ObjectSet rema
     suffix.push_back(object);
     const SearchResult result = search(atGoal, suffix);
     suffix.pop_back();
-    if (result.found) return result;
+    if (result.found || result.stopped) return result;
     // The whole subtree of this choice is decided now, whatever was counted inside it.
     stats_.sequencesConsidered = before + perChoice;
     if (result.unwindTo && *result.unwindTo != std::make_pair(object, atGoal)) return result;

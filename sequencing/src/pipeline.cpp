@@ -114,12 +114,20 @@ PipelineResult ManipulationPipeline::run() {
     return result;
   }
 
+  if (config_.searchTimeLimit > 0.0) {
+    const auto deadline =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                           std::chrono::duration<double>(config_.searchTimeLimit));
+    sequencer_.setStopCondition([deadline] { return Clock::now() > deadline; });
+  }
   const auto sequence = sequencer_.run();
   result.sequencing = sequencer_.stats();
   result.rejections = sequencer_.rejections();
+  result.searchStopped = sequencer_.stopped();
   if (!sequence) {
-    result.outcome = allProved(result.rejections) ? PipelineResult::Outcome::NoPlanExists
-                                                  : PipelineResult::Outcome::NoPlanFound;
+    result.outcome = !result.searchStopped && allProved(result.rejections)
+                         ? PipelineResult::Outcome::NoPlanExists
+                         : PipelineResult::Outcome::NoPlanFound;
     times_.total = secondsSince(start);
     result.times = times_;
     return result;

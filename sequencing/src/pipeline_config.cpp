@@ -6,7 +6,7 @@ namespace mamp::sequencing {
 
 const std::vector<std::string>& pipelineConfigKeys() {
   static const std::vector<std::string> keys = {"max_joint_speed", "max_step", "parallelize",
-                                                "parallelizer"};
+                                                "parallelizer", "search_time_limit"};
   return keys;
 }
 
@@ -17,6 +17,12 @@ void readPipelineConfig(const YamlReader& reader, const YAML::Node& node, Pipeli
     config.maxJointSpeed = reader.positiveNumber(n, "max_joint_speed (rad/s)");
   if (const auto n = node["max_step"]) config.maxStep = reader.positiveNumber(n, "max_step");
   if (const auto n = node["parallelize"]) config.parallelize = reader.boolean(n, "parallelize");
+  if (const auto n = node["search_time_limit"]) {
+    config.searchTimeLimit = reader.number(n, "search_time_limit (s)");
+    if (!(config.searchTimeLimit >= 0.0))
+      reader.fail(
+          n, "search_time_limit must be 0 (no limit) or a number of seconds, found " + n.Scalar());
+  }
   if (const auto n = node["parallelizer"]) {
     config.parallelizer = reader.string(n, "parallelizer");
     if (config.parallelizer != "backward" && config.parallelizer != "forward" &&

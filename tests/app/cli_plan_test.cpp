@@ -70,6 +70,23 @@ TEST(CliPlan, ADeadSetMetAgainIsListedOnceAsAReplayOfItsProof) {
       << result.output;
 }
 
+TEST(CliPlan, ExitsFiveWhenTheSearchTimeLimitStopsTheSearch) {
+  // The same scene proves "no plan exists" without a limit; stopped, it proves nothing.
+  const std::string dir = temporaryDirectory();
+  { std::ofstream(dir + "/short.yaml") << "search_time_limit: 1e-9\n"; }
+  { std::ofstream(dir + "/negative.yaml") << "search_time_limit: -1\n"; }
+  const std::string sealed = sourcePath("tests/data/scenes/sealed_goal_among_others.yaml");
+  const auto stopped = runMamp("plan " + sealed + " --config " + dir + "/short.yaml");
+  EXPECT_EQ(stopped.exitCode, 5) << stopped.output;
+  EXPECT_NE(stopped.output.find("no plan found: the search stopped at its time limit"),
+            std::string::npos)
+      << stopped.output;
+  EXPECT_EQ(stopped.output.find("no plan exists"), std::string::npos) << stopped.output;
+  const auto refused = runMamp("plan " + sealed + " --config " + dir + "/negative.yaml");
+  EXPECT_EQ(refused.exitCode, 2) << refused.output;
+  EXPECT_NE(refused.output.find(dir + "/negative.yaml:1:"), std::string::npos) << refused.output;
+}
+
 TEST(CliPlan, ExitsFiveWhenNoPlanIsFoundButNotEveryFailureIsProved) {
   // RRTConnect cannot prove that BLOCK's sealed goal is out of reach; it only times out.
   const auto result = runMamp("plan " + scene("no_solution.yaml") + " --config " +

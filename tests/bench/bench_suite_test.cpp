@@ -94,6 +94,8 @@ TEST(BenchSuite, RejectsBadSuitesAtTheirPlace) {
       "name: x\nkind: ompl\nplanners: [pf]\nruns: 0\nqueries: [{scene: a.yaml, object: B}]\n", 4,
       "runs");
   expectError("name: x\nkind: ompl\nplanners: [pf]\n", 1, "no queries");
+  expectError("name: x\nkind: ompl\nsearch_time_limit: 5\nplanners: [pf]\n", 3,
+              "bounds a pipeline run");
   expectError("name: x\nkind: ompl\nplanners: [pf]\nqueries: [{scene: a.yaml}]\n", 4,
               "needs 'object'");
 }
@@ -278,6 +280,22 @@ TEST(BenchCommand, PipelineSuiteWritesJsonAndCsvOfValidatedPlans) {
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 4);
   EXPECT_NE(header.find("seconds_arm_planning"), std::string::npos);
+}
+
+TEST(BenchCommand, APipelineRunStoppedBySearchTimeLimitIsNoPlanFound) {
+  // Without the limit this scene proves that no plan exists; stopped at once, it proves nothing.
+  const std::string suite =
+      writeSuite("name: stop\nkind: pipeline\nruns: 1\nsearch_time_limit: 1e-9\nscenes: [" +
+                 test::sourcePath("tests/data/scenes/sealed_goal_among_others.yaml") +
+                 "]\nconfigs: [{label: pf, file: " + test::sourcePath("configs/pf.yaml") + "}]\n");
+  const std::string out = test::temporaryDirectory() + "/stop";
+  const auto result = test::runMamp("bench " + suite + " -o " + out + " -q --no-plots");
+  ASSERT_EQ(result.exitCode, 0) << result.output;
+  const auto records = readJson(fs::path(out) / "pipeline.json");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0]["outcome"], "no plan found") << records[0].dump();
+  EXPECT_EQ(records[0]["failure"], "search_time_limit reached") << records[0].dump();
+  EXPECT_FALSE(records[0]["success"].get<bool>());
 }
 
 TEST(BenchCommand, ScalingSuiteReportsQueriesAgainstTheBoundAndTheRatio) {

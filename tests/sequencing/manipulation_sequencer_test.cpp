@@ -630,6 +630,36 @@ TEST(ManipulationSequencerMemo, RejectionsGrowWithTheSearchNotWithTheSequences) 
   }
 }
 
+TEST(ManipulationSequencerStop, StopsBeforeTheNextStepAndKeepsOnlyWhatItDecided) {
+  // Nothing can go first. Stopped after k object queries, the search plans no more, finds
+  // nothing, and what it did record still describes real failures of decided sequences.
+  const Oracle ok = [](int, ObjectSet s) { return s != 0; };
+  for (std::size_t k : {0u, 1u, 5u, 17u}) {
+    SCOPED_TRACE("stop after " + std::to_string(k) + " queries");
+    Harness h(4, ok, kAlways);
+    h.seq().setStopCondition([&h, k] { return h.objectCalls.size() >= k; });
+    EXPECT_FALSE(h.seq().run().has_value());
+    EXPECT_TRUE(h.seq().stopped());
+    EXPECT_EQ(h.objectCalls.size(), k);
+    std::uint64_t rejected = 0;
+    for (const Rejection& r : h.seq().rejections()) {
+      rejected += r.sequences;
+      if (!r.isReplay()) {
+        EXPECT_FALSE(ok(r.object, r.atGoal));
+      }
+    }
+    EXPECT_LE(rejected, h.stats().sequencesConsidered);
+    EXPECT_LT(h.stats().sequencesConsidered, factorial(4));
+    EXPECT_FALSE(h.seq().run().has_value());  // the answer stays; nothing more is planned
+    EXPECT_EQ(h.objectCalls.size(), k);
+  }
+  Harness unstopped(4, ok, kAlways);
+  unstopped.seq().setStopCondition([] { return false; });
+  EXPECT_FALSE(unstopped.seq().run().has_value());
+  EXPECT_FALSE(unstopped.seq().stopped());
+  checkRunInvariants(4, unstopped, std::nullopt, ok, kAlways);
+}
+
 TEST(ManipulationSequencerPruning, AFailedQueryKeepsItsSequencesFromTheArmStage) {
   // n = 4: 2 cannot be placed right after exactly {0, 1}, which rules out 0-1-2-3 and 1-0-2-3.
   // The arm stage fails at the second object of every sequence, so the search hands on one

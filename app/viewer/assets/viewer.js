@@ -468,11 +468,17 @@ async function runPlanner() {
     } else if (answer.outcome === 'no_plan' || answer.outcome === 'no_plan_found') {
       const heading = answer.outcome === 'no_plan'
           ? 'no plan exists: every manipulation sequence fails at a step proved infeasible'
+          : answer.search_stopped
+          ? 'no plan found: the search stopped at its time limit (a plan may exist)'
           : 'no plan found: every sequence fails, but not every failure is proved';
-      setStatus(heading + '\n' +
-                    answer.rejections.map((r) => `${r.proved ? '[proved] ' : '[not found] '}${
-                        r.sequences}× at ${r.stage}: ${r.step}: ${r.reason}`).join('\n'),
-                'error');
+      // Numbered, because a replay names the rejections that proved it by number.
+      const listed = 200;
+      const lines = answer.rejections.slice(0, listed).map(
+          (r, i) => `${i + 1}. ${r.proved ? '[proved] ' : '[not found] '}${r.sequences}×${
+              r.replay ? '' : ` at ${r.stage}`}: ${r.step}: ${r.reason}`);
+      if (answer.rejections.length > listed)
+        lines.push(`... and ${answer.rejections.length - listed} more`);
+      setStatus(heading + '\n' + lines.join('\n'), 'error');
       showState(answer.summary);
     } else {
       setStatus('the preliminary checks reject the goals', 'error');

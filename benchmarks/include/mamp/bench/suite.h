@@ -97,6 +97,8 @@ struct Suite {
   std::optional<GeneratedScenes> generated;  // pipeline suite, beside or instead of `scenes`
   std::vector<PipelineSetup> setups;         // pipeline suite
   bool timeLimitGiven = false;  // pipeline suites apply time_limit only when the file gives it
+  /// Pipeline suites: the search_time_limit of every run (seconds), over the configs' own.
+  std::optional<double> searchTimeLimit;
 };
 
 /// Reads a suite; every problem is an InputError at its place in the file.

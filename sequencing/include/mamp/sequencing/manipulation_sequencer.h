@@ -89,6 +89,13 @@ class ManipulationSequencer {
 
   void setArmStageObserver(ArmStageObserver observer) { armStageObserver_ = std::move(observer); }
 
+  /// Asked before every step run() plans: when it answers true, the search stops where it is and
+  /// run() returns nothing. The rejections then cover only the sequences decided so far.
+  using StopCondition = std::function<bool()>;
+  void setStopCondition(StopCondition stop) { stop_ = std::move(stop); }
+  /// run() stopped on its stop condition before deciding every sequence.
+  bool stopped() const { return stopped_; }
+
   const SequencingStats& stats() const { return stats_; }
   const std::vector<Rejection>& rejections() const { return rejections_; }
 
@@ -101,7 +108,9 @@ class ManipulationSequencer {
     bool found = false;
     // An arm-stage failure at this step, to unwind to the node that chose it.
     std::optional<std::pair<int, ObjectSet>> unwindTo;
+    bool stopped = false;  // the stop condition held: unwind to run() without recording
   };
+  bool shouldStop();
 
   StepRecord& record(int object, ObjectSet atGoal);
   const StepVerdict& objectVerdict(int object, ObjectSet atGoal);
@@ -115,6 +124,8 @@ class ManipulationSequencer {
   ArmStep armStep_;
   std::map<std::pair<int, ObjectSet>, StepRecord> memo_;
   ArmStageObserver armStageObserver_;
+  StopCondition stop_;
+  bool stopped_ = false;
   // A remaining set proven to admit no valid order: where its proof sits in rejections_, and
   // what a replay of it says.
   struct DeadSet {

@@ -33,10 +33,11 @@ struct StageTimes {
 struct PipelineResult {
   /// NoPlanExists: every sequence failed at a step proved infeasible. NoPlanFound: every sequence
   /// failed, some at a step a planner only did not solve (a timeout, or not found at pf's
-  /// resolution), so a plan may still exist.
+  /// resolution), so a plan may still exist; or the search stopped at `search_time_limit`.
   enum class Outcome { Planned, NoPlanExists, NoPlanFound, CheckFailed };
 
   Outcome outcome = Outcome::NoPlanFound;
+  bool searchStopped = false;  // NoPlanFound because search_time_limit ran out
   CheckReport checks;
   std::vector<int> sequence;
   std::vector<ObjectTransfer> transfers;  // in sequence order

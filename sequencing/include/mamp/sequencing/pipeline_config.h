@@ -17,6 +17,9 @@ struct PipelineConfig {
   bool parallelize = true;     // motion parallelization (paper, section 6)
   std::string parallelizer =
       "best";  // backward (the paper's) | forward | best (both, keep the shorter)
+  /// Seconds the sequencing and arm-planning search may take in all; 0: no limit. Past it the
+  /// search stops and reports no plan found (a plan may exist).
+  double searchTimeLimit = 0.0;
 };
 
 /// Keys read here in addition to planners::planningConfigKeys().
