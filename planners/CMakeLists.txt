@@ -23,6 +23,7 @@ add_library(mamp_planners SHARED
   src/plugin_loader.cpp
   src/potential_field.cpp
   src/state_grid.cpp
+  src/time_scale.cpp
   src/workspace_nf1_potential.cpp
 )
 mamp_shared_library(mamp_planners planners)

@@ -25,7 +25,11 @@ echo "sanitizer build: $((built - started)) s"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:check_initialization_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS=suppressions=$here/lsan.supp:print_suppressions=0
-export MAMP_SANITIZED=1  # tests/load: memory is measured only without ASan's quarantine
+# The sanitized build runs 10-20 times slower: randomised tests draw a fifth of their cases
+# (tests/support/test_budget.h; tests/load measures memory only without ASan's quarantine), and
+# every planner time limit is multiplied by MAMP_TIME_SCALE (docs/planners.md).
+export MAMP_SANITIZED=1
+export MAMP_TIME_SCALE=${MAMP_TIME_SCALE:-8}
 excluded=$(grep -v '^#' "$here/excluded-tests" | grep -v '^$' | cut -d' ' -f1 | paste -sd'|')
 ctest --test-dir "$build_dir" --output-on-failure -j"$(nproc)" ${excluded:+-E "^($excluded)\$"}
 tested=$(date +%s)

@@ -14,6 +14,7 @@
 #include "mamp/planners/path_length_objective.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
+#include "mamp/planners/time_scale.h"
 
 namespace mamp::planners {
 
@@ -48,11 +49,11 @@ QueryOutcome solvePathQuery(const ob::SpaceInformationPtr& si, const ob::State* 
                      "planner " + spec.describe() + " cannot plan on this space: " + e.what());
   }
   // Some anytime planners (LBTRRT, SST) ignore the cost threshold: also stop on an exact solution.
+  const double timeLimit = options.timeLimit * plannerTimeScale();
   const ob::PlannerTerminationCondition ptc =
-      anytime ? ob::plannerOrTerminationCondition(
-                    ob::timedPlannerTerminationCondition(options.timeLimit),
-                    ob::exactSolnPlannerTerminationCondition(pdef))
-              : ob::timedPlannerTerminationCondition(options.timeLimit);
+      anytime ? ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(timeLimit),
+                                                  ob::exactSolnPlannerTerminationCondition(pdef))
+              : ob::timedPlannerTerminationCondition(timeLimit);
   outcome.status = planner->solve(ptc);
   outcome.seconds = secondsSince(begin);
   outcome.solved = outcome.status == ob::PlannerStatus::EXACT_SOLUTION;

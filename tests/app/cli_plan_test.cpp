@@ -2,6 +2,7 @@
 // `mamp validate`), and repeatable runs in separate processes.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -112,6 +113,20 @@ TEST(CliPlan, ExitsTwoOnABadConfiguration) {
   EXPECT_NE(result.output.find("did you mean 'range'"), std::string::npos) << result.output;
   EXPECT_EQ(runMamp("plan " + scene("one_arm.yaml") + " --seed 0").exitCode, 2);
   EXPECT_EQ(runMamp("plan " + scene("one_arm.yaml") + " --time-limit -3").exitCode, 2);
+}
+
+TEST(CliPlan, ABadPlannerTimeScaleInTheEnvironmentExitsTwo) {
+  const char* saved = std::getenv("MAMP_TIME_SCALE");
+  const std::string previous = saved ? saved : "";
+  setenv("MAMP_TIME_SCALE", "0.5", 1);  // below 1 would shorten every limit: refused
+  const auto result = runMamp("plan " + scene("one_arm.yaml"));
+  if (saved)
+    setenv("MAMP_TIME_SCALE", previous.c_str(), 1);
+  else
+    unsetenv("MAMP_TIME_SCALE");
+  EXPECT_EQ(result.exitCode, 2) << result.output;
+  EXPECT_NE(result.output.find("MAMP_TIME_SCALE"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("from 1 to 1000, found '0.5'"), std::string::npos) << result.output;
 }
 
 TEST(CliPlan, NoParallelizeGivesTheSequentialPlan) {

@@ -12,6 +12,7 @@
 
 #include "mamp/core/arm_kinematics.h"
 #include "mamp/core/exact_geometry.h"
+#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -220,7 +221,8 @@ Vec2 armPoint(const Arm& arm, const ArmConfig& q, double s) {
 
 TEST(ArmKinematicsTest, MaxLinkDisplacementBoundsEveryLinkPoint) {
   std::mt19937 rng(777);
-  constexpr int kPairs = 2000, kSteps = 48, kPointsPerLink = 12;
+  const int kPairs = test::budgeted(2000);
+  constexpr int kSteps = 48, kPointsPerLink = 12;
   double tightest = std::numeric_limits<double>::infinity();
   for (int k = 0; k < kPairs; ++k) {
     const Arm arm = randomArm(rng);

@@ -29,6 +29,7 @@
 
 #include "mamp/core/collision.h"
 #include "mamp/core/exact_geometry.h"
+#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -191,7 +192,7 @@ std::string describePair(const Body& a, const Pose2& pa, const Body& b, const Po
 
 TEST(CollisionPropertyTest, PolygonPairsAgreeWithExactGeometryOutsideTheBand) {
   std::mt19937 rng(20240611);
-  constexpr int kSamples = 12000;
+  const int kSamples = test::budgeted(12000);
   Tally tally;
   for (int s = 0; s < kSamples; ++s) {
     const Body a = randomBody(rng);
@@ -285,7 +286,7 @@ TEST(CollisionPropertyTest, PolygonPairsAgreeWithExactGeometryOutsideTheBand) {
 
 TEST(CollisionPropertyTest, CapsulePairsAgreeWithExactGeometryOutsideTheBand) {
   std::mt19937 rng(77031);
-  constexpr int kSamples = 12000;
+  const int kSamples = test::budgeted(12000);
   Tally tally;
   auto randomCapsule = [&rng](const Vec2& at) {
     const double length = uniformInt(rng, 0, 19) == 0 ? 0.0 : logUniform(rng, 1e-3, 5.0);
@@ -380,7 +381,7 @@ TEST(CollisionPropertyTest, CapsulePairsAgreeWithExactGeometryOutsideTheBand) {
 TEST(CollisionPropertyTest, PolygonFullyInsideAnotherCollides) {
   std::mt19937 rng(5150);
   int contained = 0;
-  for (int s = 0; s < 600; ++s) {
+  for (int s = 0; s < test::budgeted(600); ++s) {
     const double bigSize = uniform(rng, 2.0, 5.0);
     const Body big =
         uniformInt(rng, 0, 1) == 0 ? randomConvex(rng, bigSize) : randomStar(rng, bigSize);

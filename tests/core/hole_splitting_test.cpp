@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "mamp/core/exact_geometry.h"
+#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -84,7 +85,7 @@ TEST(HoleSplitting, PolygonWithoutHolesComesBackWhole) {
 TEST(HoleSplitting, RandomHolesAreSplitAway) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (int trial = 0; trial < 12; ++trial) {
+  for (int trial = 0; trial < test::budgeted(12, 3); ++trial) {
     SCOPED_TRACE(trial);
     // Non-overlapping square holes in cells of a 3x3 grid over [0,30]^2, one in about half the
     // cells, each a random size and place inside its cell.

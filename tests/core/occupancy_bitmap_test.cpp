@@ -12,6 +12,7 @@
 
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/occupancy_bitmap.h"
+#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -173,7 +174,7 @@ TEST(OccupancyBitmapTest, PolygonsPartlyOrWhollyOutsideAreClipped) {
 
 TEST(OccupancyBitmapTest, RandomPolygonsAreRasterisedConservatively) {
   std::mt19937 rng(4242);
-  for (int k = 0; k < 60; ++k) {
+  for (int k = 0; k < test::budgeted(60, 12); ++k) {
     // Cells of unequal width and height, and an area not at the origin.
     const Aabb2 area{{-3.0, 2.0}, {17.0, 16.0}};
     OccupancyBitmap map(area, 37 + k % 5, 23 + k % 7);

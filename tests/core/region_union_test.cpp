@@ -13,6 +13,7 @@
 
 #include "mamp/core/collinear_vertices.h"
 #include "mamp/core/exact_geometry.h"
+#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -134,7 +135,7 @@ TEST(RegionUnion, TiltedExtrusionSliversAreAbsorbed) {
 TEST(RegionUnion, RandomTriangleSoupsMatchTheTrianglesPointByPoint) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> coordinate(0.0, 10.0);
-  for (int soup = 0; soup < 20; ++soup) {
+  for (int soup = 0; soup < test::budgeted(20, 4); ++soup) {
     SCOPED_TRACE(soup);
     std::vector<Triangle2> triangles;
     for (int t = 0; t < 12; ++t) {

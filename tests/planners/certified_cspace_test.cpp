@@ -15,6 +15,8 @@
 #include "mamp/core/planning_spaces.h"
 #include "mamp/planners/cspace/certified_cspace.h"
 #include "mamp/planners/potential_field.h"
+#include "mamp/planners/time_scale.h"
+#include "support/test_budget.h"
 
 namespace mamp::planners {
 namespace {
@@ -124,7 +126,7 @@ Pose2 sampleInCell(std::mt19937& rng, const Se2CellGrid& grid, const CellKey& ke
 TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfiguration) {
   std::uint64_t fullSamples = 0, emptySamples = 0, mixedSamples = 0, refinedSamples = 0;
   std::uint64_t rasterFullSamples = 0, rasterEmptySamples = 0;
-  for (unsigned seed = 1; seed <= 50; ++seed) {
+  for (unsigned seed = 1; seed <= static_cast<unsigned>(test::budgeted(50)); ++seed) {
     const RandomWorld world = randomWorld(seed);
     auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
     const auto* checker =
@@ -319,14 +321,14 @@ TEST(CertifiedCSpaceProperty, EveryProofAcrossRandomGapsIsConfirmedByPrm) {
     pf->setProblemDefinition(pdef);
     pf->setup();
     // Undecided queries (not found within the limit) are skipped.
-    const ob::PlannerStatus status = pf->ob::Planner::solve(0.5);
+    const ob::PlannerStatus status = pf->ob::Planner::solve(0.5 * plannerTimeScale());
     if (status == ob::PlannerStatus::EXACT_SOLUTION) ++solved;
     if (!pf->provedInfeasible()) continue;
     ++proofs;
     ompl::geometric::SimpleSetup prm(si);
     prm.setStartAndGoalStates(from, to);
     prm.setPlanner(std::make_shared<ompl::geometric::PRM>(si));
-    prm.solve(2.0);
+    prm.solve(2.0 * plannerTimeScale());
     EXPECT_FALSE(prm.haveExactSolutionPath())
         << "world " << seed << ": pf proved infeasible, PRM found a path";
   }

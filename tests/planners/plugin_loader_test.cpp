@@ -15,6 +15,7 @@
 #include "mamp/planners/path_query.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
+#include "mamp/planners/time_scale.h"
 #include "mamp/plugin.h"
 #include "support/object_query.h"
 
@@ -167,7 +168,7 @@ TEST(PluginLoader, APluginPotentialIsUsedByPf) {
   pdef->setStartAndGoalStates(q.start->get(), q.goal->get());
   planner->setProblemDefinition(pdef);
   planner->setup();
-  ASSERT_EQ(planner->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(planner->solve(10.0 * plannerTimeScale()), ompl::base::PlannerStatus::EXACT_SOLUTION);
   const auto& pf = dynamic_cast<const PotentialField&>(*planner);
   EXPECT_EQ(pf.potential()->name(), "test_distance (plugin)");
   EXPECT_GT(pf.expandedCells(), 0u);

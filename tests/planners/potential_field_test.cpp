@@ -11,6 +11,7 @@
 
 #include "mamp/core/arm_space.h"
 #include "mamp/planners/grid_nf1_potential.h"
+#include "mamp/planners/time_scale.h"
 #include "mamp/planners/workspace_nf1_potential.h"
 #include "support/object_query.h"
 
@@ -35,7 +36,8 @@ PfRun runPf(const test::ObjectQuery& q, double seconds = 30.0,
   pdef->setStartAndGoalStates(q.start->get(), q.goal->get());
   run.planner->setProblemDefinition(pdef);
   run.planner->setup();
-  run.status = run.planner->solve(ob::timedPlannerTerminationCondition(seconds));
+  run.status =
+      run.planner->solve(ob::timedPlannerTerminationCondition(seconds * plannerTimeScale()));
   if (run.status == ob::PlannerStatus::EXACT_SOLUTION)
     run.path =
         std::make_shared<og::PathGeometric>(*pdef->getSolutionPath()->as<og::PathGeometric>());
@@ -261,7 +263,7 @@ TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
   planner->setProblemDefinition(pdef);
   planner->setDirectConnection(false);
   planner->setup();
-  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)),
+  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0 * plannerTimeScale())),
             ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(planner->potential()->name(), "grid_nf1");
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();

@@ -25,6 +25,7 @@
 #include "mamp/sequencing/pipeline.h"
 #include "mamp/sequencing/plan_io.h"
 #include "mamp/sequencing/plan_validator.h"
+#include "support/test_budget.h"
 #include "support/test_paths.h"
 
 namespace mamp::sequencing {
@@ -156,7 +157,8 @@ class GeneratedScenes : public ::testing::TestWithParam<int> {};
 TEST_P(GeneratedScenes, EveryPlanValidates) {
   const int shard = GetParam();
   int planned = 0;
-  for (int i = 0; i < 10; ++i) {
+  const int scenes = test::budgeted(10, 2);
+  for (int i = 0; i < scenes; ++i) {
     const std::uint64_t seed = 1 + static_cast<std::uint64_t>(shard * 10 + i);
     const SceneGeneratorOptions options = sceneOptions(seed, 2, 8, 2, 3);
     const SceneOutcome outcome = checkScene(options, 0.25);
@@ -169,7 +171,7 @@ TEST_P(GeneratedScenes, EveryPlanValidates) {
     }
   }
   // Most generated scenes have a plan: the properties are about plans.
-  EXPECT_GE(planned, 5) << "shard " << shard;
+  EXPECT_GE(planned, scenes / 2) << "shard " << shard;
 }
 
 INSTANTIATE_TEST_SUITE_P(Shards, GeneratedScenes, ::testing::Range(0, 10));
