@@ -163,6 +163,7 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
       if (result.parallelization) record["strategy"] = result.parallelization->strategy;
     } else if (result.searchStopped) {
       record["failure"] = "search_time_limit reached";
+      record["search_stopped"] = true;
     } else if (!result.rejections.empty()) {
       const Rejection& last = result.rejections.back();
       record["failure"] = std::string(toString(last.stage)) + ": " + last.reason;

@@ -204,16 +204,18 @@ void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
   }
   if (groups.empty()) return;
   md << "\n## Scaling: generated scenes\n\n"
-     << "Medians over the scenes (and runs) of each size; times of the runs that reached a plan or "
-        "a verdict (parallelization: of the runs with a plan). 'planned' counts valid plans; the "
-        "others found no plan (see pipeline.json for why) or the generator gave up.\n\n"
-     << "| objects | arms | config | planned | total (s) | sequencing (s) | arm planning (s) | "
-        "parallelization (s) | object queries | n 2^(n-1) | makespan (s) | sequential (s) | "
+     << "Medians over the scenes (and runs) of each size; times of every run on a generated scene, "
+        "a run stopped at search_time_limit counting at its limit (parallelization: of the runs "
+        "with a plan). 'planned' counts valid plans; 'stopped' the runs that reached "
+        "search_time_limit; the others found no plan (see pipeline.json for why) or the generator "
+        "gave up.\n\n"
+     << "| objects | arms | config | planned | stopped | total (s) | sequencing (s) | arm planning "
+        "(s) | parallelization (s) | object queries | n 2^(n-1) | makespan (s) | sequential (s) | "
         "ratio |\n"
-     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const auto& [key, runs] : groups) {
     std::vector<double> total, seq, arm, par, queries, makespan, sequential, ratio;
-    int ok = 0;
+    int ok = 0, stopped = 0;
     double bound = 0.0;
     for (const auto* r : runs) {
       bound = r->at("object_query_bound").get<double>();
@@ -222,6 +224,7 @@ void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
       seq.push_back(r->at("seconds_sequencing").get<double>());
       arm.push_back(r->at("seconds_arm_planning").get<double>());
       queries.push_back(r->at("object_queries").get<double>());
+      if (r->value("search_stopped", false)) ++stopped;
       if (!r->at("success").get<bool>()) continue;
       ++ok;
       // Only a run with a plan parallelizes: a run without one would count as 0 s.
@@ -231,10 +234,10 @@ void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
       ratio.push_back(makespan.back() / sequential.back());
     }
     md << "| " << std::get<0>(key) << " | " << std::get<1>(key) << " | " << std::get<2>(key)
-       << " | " << ok << "/" << runs.size() << " | " << fixed(median(total), 3) << " | "
-       << fixed(median(seq), 3) << " | " << fixed(median(arm), 3) << " | " << fixed(median(par), 3)
-       << " | " << fixed(median(queries), 0) << " | " << fixed(bound, 0) << " | "
-       << fixed(median(makespan), 1) << " | " << fixed(median(sequential), 1) << " | "
+       << " | " << ok << "/" << runs.size() << " | " << stopped << " | " << fixed(median(total), 3)
+       << " | " << fixed(median(seq), 3) << " | " << fixed(median(arm), 3) << " | "
+       << fixed(median(par), 3) << " | " << fixed(median(queries), 0) << " | " << fixed(bound, 0)
+       << " | " << fixed(median(makespan), 1) << " | " << fixed(median(sequential), 1) << " | "
        << fixed(median(ratio), 3) << " |\n";
   }
   md << "\nMedian ratio of parallel to sequential makespan over the generated scenes with a plan:";

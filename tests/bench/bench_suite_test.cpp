@@ -295,6 +295,7 @@ TEST(BenchCommand, APipelineRunStoppedBySearchTimeLimitIsNoPlanFound) {
   ASSERT_EQ(records.size(), 1u);
   EXPECT_EQ(records[0]["outcome"], "no plan found") << records[0].dump();
   EXPECT_EQ(records[0]["failure"], "search_time_limit reached") << records[0].dump();
+  EXPECT_TRUE(records[0].value("search_stopped", false)) << records[0].dump();
   EXPECT_FALSE(records[0]["success"].get<bool>());
 }
 
@@ -322,6 +323,7 @@ TEST(BenchCommand, ScalingSuiteReportsQueriesAgainstTheBoundAndTheRatio) {
   const std::string report = readText(fs::path(out) / "report.md");
   EXPECT_NE(report.find("## Scaling: generated scenes"), std::string::npos) << report;
   EXPECT_NE(report.find("| n 2^(n-1) |"), std::string::npos);
+  EXPECT_NE(report.find("| planned | stopped |"), std::string::npos);
   EXPECT_NE(report.find("Median ratio of parallel to sequential makespan"), std::string::npos);
 }
 
