@@ -7,6 +7,7 @@
 #include "cli/command.h"
 #include "cli/exit_codes.h"
 #include "mamp/core/input_error.h"
+#include "mamp/planners/time_scale.h"
 
 int main(int argc, char** argv) {
   using namespace mamp::cli;
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   try {
+    mamp::planners::plannerTimeScale();  // a bad MAMP_TIME_SCALE is refused before any work
     for (auto& [sub, command] : registered)
       if (sub->parsed()) return command->run();
   } catch (const mamp::InputError& e) {

@@ -14,6 +14,7 @@
 #include "mamp/planners/path_length_objective.h"
 #include "mamp/planners/planner_registry.h"
 #include "mamp/planners/potential_field.h"
+#include "mamp/planners/time_scale.h"
 #include "progress_bar.h"
 
 namespace mamp::bench {
@@ -157,6 +158,7 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
   results.kind = "ompl";
   results.runs = runs;
   results.timeLimit = timeLimit;
+  results.timeScale = planners::plannerTimeScale();
   results.memoryLimit = suite.memoryLimit;
   results.objective = describeObjective(suite);
   results.warm = suite.warm;
@@ -230,9 +232,9 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
             pf->answer() == planners::PotentialFieldAnswer::NotFoundAtResolution ? "1" : "0";
       }
     });
-    ot::Benchmark::Request request(timeLimit, suite.memoryLimit, static_cast<unsigned>(runs), 0.05,
-                                   /*displayProgress=*/false, /*saveConsoleOutput=*/false,
-                                   suite.simplify);
+    ot::Benchmark::Request request(
+        timeLimit * results.timeScale, suite.memoryLimit, static_cast<unsigned>(runs), 0.05,
+        /*displayProgress=*/false, /*saveConsoleOutput=*/false, suite.simplify);
     benchmark.benchmark(request);
     const std::string log =
         (std::filesystem::path(options.outputDir) / (query.experiment + ".log")).string();

@@ -165,7 +165,8 @@ nlohmann::json runPipelineSuite(const Suite& suite, const RunOptions& options) {
       record["failure"] = "search_time_limit reached";
       record["search_stopped"] = true;
     } else if (!result.rejections.empty()) {
-      const Rejection& last = result.rejections.back();
+      // A replay's text points into a list the record does not keep: name its step instead.
+      const Rejection& last = lastStepBehind(result.rejections, result.rejections.back());
       record["failure"] = std::string(toString(last.stage)) + ": " + last.reason;
     }
     record["valid"] = valid;

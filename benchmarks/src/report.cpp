@@ -75,6 +75,9 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
   md << "# Benchmark `" << results.suite << "`\n\n"
      << "- runs per planner and query: " << results.runs << "; time limit " << results.timeLimit
      << " s per run"
+     << (results.timeScale != 1.0
+             ? " (x " + fixed(results.timeScale, 1) + " by MAMP_TIME_SCALE: not comparable)"
+             : std::string())
      << (results.memoryLimit > 0 ? "; memory limit " + fixed(results.memoryLimit, 0) + " MB" : "")
      << "; seed " << results.seed << (results.shard.empty() ? "" : "; shard " + results.shard)
      << "\n"
@@ -205,7 +208,8 @@ void writeScalingTable(const nlohmann::json& records, std::ostringstream& md) {
   if (groups.empty()) return;
   md << "\n## Scaling: generated scenes\n\n"
      << "Medians over the scenes (and runs) of each size; times of every run on a generated scene, "
-        "a run stopped at search_time_limit counting at its limit (parallelization: of the runs "
+        "a run stopped at search_time_limit counting its measured time, at least the limit "
+        "(parallelization: of the runs "
         "with a plan). 'planned' counts valid plans; 'stopped' the runs that reached "
         "search_time_limit; the others found no plan (see pipeline.json for why) or the generator "
         "gave up.\n\n"

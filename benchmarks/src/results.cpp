@@ -80,6 +80,7 @@ nlohmann::json toJson(const SuiteResults& results) {
           {"kind", results.kind},
           {"runs", results.runs},
           {"time_limit", results.timeLimit},
+          {"time_scale", results.timeScale},
           {"memory_limit", results.memoryLimit},
           {"objective", results.objective},
           {"warm", results.warm},
@@ -94,6 +95,7 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
   results.kind = j.at("kind").get<std::string>();
   results.runs = j.at("runs").get<int>();
   results.timeLimit = j.at("time_limit").get<double>();
+  results.timeScale = j.value("time_scale", 1.0);
   results.memoryLimit = j.value("memory_limit", 0.0);
   results.objective = j.value("objective", "");
   results.warm = j.value("warm", false);

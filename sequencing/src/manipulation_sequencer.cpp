@@ -167,6 +167,12 @@ Rejection ManipulationSequencer::replay(ObjectSet remaining, const DeadSet& dead
   return r;
 }
 
+const Rejection& lastStepBehind(const std::vector<Rejection>& all, const Rejection& rejection) {
+  const Rejection* r = &rejection;
+  while (r->isReplay()) r = &all[r->proofEnd - 1];  // proofs point back: this ends
+  return *r;
+}
+
 bool allProved(const std::vector<Rejection>& rejections) {
   for (const Rejection& r : rejections)
     if (!r.proved) return false;

@@ -115,10 +115,11 @@ PipelineResult ManipulationPipeline::run() {
   }
 
   if (config_.searchTimeLimit > 0.0) {
-    const auto deadline =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                           std::chrono::duration<double>(config_.searchTimeLimit));
-    sequencer_.setStopCondition([deadline] { return Clock::now() > deadline; });
+    // In seconds as doubles: a huge limit would overflow a clock duration.
+    const auto searchStart = Clock::now();
+    sequencer_.setStopCondition([searchStart, limit = config_.searchTimeLimit] {
+      return secondsSince(searchStart) > limit;
+    });
   }
   const auto sequence = sequencer_.run();
   result.sequencing = sequencer_.stats();

@@ -76,6 +76,7 @@ TEST(CliPlan, ExitsFiveWhenTheSearchTimeLimitStopsTheSearch) {
   const std::string dir = temporaryDirectory();
   { std::ofstream(dir + "/short.yaml") << "search_time_limit: 1e-9\n"; }
   { std::ofstream(dir + "/negative.yaml") << "search_time_limit: -1\n"; }
+  { std::ofstream(dir + "/huge.yaml") << "search_time_limit: 1e12\n"; }  // no clock overflow
   const std::string sealed = sourcePath("tests/data/scenes/sealed_goal_among_others.yaml");
   const auto stopped = runMamp("plan " + sealed + " --config " + dir + "/short.yaml");
   EXPECT_EQ(stopped.exitCode, 5) << stopped.output;
@@ -83,6 +84,9 @@ TEST(CliPlan, ExitsFiveWhenTheSearchTimeLimitStopsTheSearch) {
             std::string::npos)
       << stopped.output;
   EXPECT_EQ(stopped.output.find("no plan exists"), std::string::npos) << stopped.output;
+  const auto unbounded = runMamp("plan " + sealed + " --config " + dir + "/huge.yaml");
+  EXPECT_EQ(unbounded.exitCode, 1) << unbounded.output;
+  EXPECT_NE(unbounded.output.find("no plan exists"), std::string::npos) << unbounded.output;
   const auto refused = runMamp("plan " + sealed + " --config " + dir + "/negative.yaml");
   EXPECT_EQ(refused.exitCode, 2) << refused.output;
   EXPECT_NE(refused.output.find(dir + "/negative.yaml:1:"), std::string::npos) << refused.output;

@@ -381,7 +381,7 @@ TEST(CollisionPropertyTest, CapsulePairsAgreeWithExactGeometryOutsideTheBand) {
 TEST(CollisionPropertyTest, PolygonFullyInsideAnotherCollides) {
   std::mt19937 rng(5150);
   int contained = 0;
-  for (int s = 0; s < test::budgeted(600); ++s) {
+  for (int s = 0; s < 600; ++s) {
     const double bigSize = uniform(rng, 2.0, 5.0);
     const Body big =
         uniformInt(rng, 0, 1) == 0 ? randomConvex(rng, bigSize) : randomStar(rng, bigSize);

@@ -18,7 +18,6 @@
 
 #include "mamp/core/convex_decomposition.h"
 #include "mamp/core/exact_geometry.h"
-#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -192,7 +191,7 @@ TEST(ConvexDecompositionTest, RandomStarPolygonsDecomposeCorrectly) {
   std::uniform_real_distribution<double> size(0.2, 5.0);
   int nonConvex = 0, tested = 0;
   std::size_t maxPieces = 0;
-  while (tested < test::budgeted(1000)) {
+  while (tested < 1000) {
     const int n = 4 + static_cast<int>(rng() % 21);
     Polygon star = randomStar(rng, n, size(rng));
     if (exact::polygonDefect(star)) continue;
@@ -224,7 +223,7 @@ TEST(TriangulateTest, GivesNMinusTwoCounterClockwiseTriangles) {
   }
   std::mt19937 rng(7);
   int tested = 0;
-  while (tested < test::budgeted(300)) {
+  while (tested < 300) {
     const int n = 3 + static_cast<int>(rng() % 28);
     Polygon star = randomStar(rng, n, 1.0 + tested % 4);
     if (exact::polygonDefect(star)) continue;

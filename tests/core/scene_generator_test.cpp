@@ -12,7 +12,6 @@
 #include "mamp/core/scene_geometry.h"
 #include "mamp/core/scene_loader.h"
 #include "mamp/core/scene_writer.h"
-#include "support/test_budget.h"
 
 namespace mamp {
 namespace {
@@ -47,7 +46,7 @@ TEST(SceneGenerator, EveryScenePassesTheChecksAndLoadsBackAsWritten) {
   for (int arms = 1; arms <= 4; ++arms)
     for (const int objects : {1, 3, 8, 16, 40})
       for (const bool overlap : {true, false})
-        for (std::uint64_t seed = 1; seed <= (test::sanitized() ? 1u : 3u); ++seed) {
+        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
           SceneGeneratorOptions options;
           options.seed = seed * 101 + static_cast<std::uint64_t>(objects);
           options.objects = objects;

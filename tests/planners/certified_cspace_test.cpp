@@ -16,7 +16,6 @@
 #include "mamp/planners/cspace/certified_cspace.h"
 #include "mamp/planners/potential_field.h"
 #include "mamp/planners/time_scale.h"
-#include "support/test_budget.h"
 
 namespace mamp::planners {
 namespace {
@@ -126,7 +125,7 @@ Pose2 sampleInCell(std::mt19937& rng, const Se2CellGrid& grid, const CellKey& ke
 TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfiguration) {
   std::uint64_t fullSamples = 0, emptySamples = 0, mixedSamples = 0, refinedSamples = 0;
   std::uint64_t rasterFullSamples = 0, rasterEmptySamples = 0;
-  for (unsigned seed = 1; seed <= static_cast<unsigned>(test::budgeted(50)); ++seed) {
+  for (unsigned seed = 1; seed <= 50; ++seed) {
     const RandomWorld world = randomWorld(seed);
     auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
     const auto* checker =

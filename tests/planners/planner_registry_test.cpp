@@ -25,10 +25,11 @@ TEST(PlannerRegistry, HoldsThePaperPlannerAndTheRequiredOmplPlanners) {
 TEST(PlannerRegistry, EveryPlannerSolvesAnEasyQueryOnTheSameSpaceInformation) {
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_1");
   for (const auto& entry : plannerEntries()) {
-    // OMPL 1.5's LazyPRM::solve leaks the states it clones (121 here): LeakSanitizer stops the
-    // run. With fast unwinding the stack ends in OMPL's allocState, so no suppression can name
-    // LazyPRM without also hiding leaks of ours; under the sanitizers it is left out here only.
-    if (entry.name == "LazyPRM" && test::sanitized()) continue;
+    // OMPL 1.5's LazyPRM::solve (LazyPRMstar's too) leaks states it allocates: LeakSanitizer
+    // stops the run. With fast unwinding the stack ends in OMPL's allocState, so no suppression
+    // can name LazyPRM without also hiding leaks of ours; under the sanitizers both are left out
+    // here only.
+    if (entry.name.rfind("LazyPRM", 0) == 0 && test::sanitized()) continue;
     PlannerSpec spec(entry.name);
     // The query is a straight slide: make pf search its grid rather than connect directly.
     if (entry.name == "pf") spec.params.push_back({"direct_connection", "0", {}});

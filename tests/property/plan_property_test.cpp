@@ -108,7 +108,7 @@ SceneOutcome checkScene(const SceneGeneratorOptions& options, double timeLimit,
         result.outcome == PipelineResult::Outcome::NoPlanFound) {
       out.planned = result.outcome == PipelineResult::Outcome::NoPlanExists ? "no plan exists"
                                                                             : "no plan found";
-      const Rejection& last = result.rejections.back();
+      const Rejection& last = lastStepBehind(result.rejections, result.rejections.back());
       out.failure = std::string(toString(last.stage)) + ": " + last.reason;
       return out;
     }

@@ -648,7 +648,7 @@ TEST(ManipulationSequencerStop, StopsBeforeTheNextStepAndKeepsOnlyWhatItDecided)
         EXPECT_FALSE(ok(r.object, r.atGoal));
       }
     }
-    EXPECT_LE(rejected, h.stats().sequencesConsidered);
+    EXPECT_EQ(rejected, h.stats().sequencesConsidered);  // what was decided, all of it
     EXPECT_LT(h.stats().sequencesConsidered, factorial(4));
     EXPECT_FALSE(h.seq().run().has_value());  // the answer stays; nothing more is planned
     EXPECT_EQ(h.objectCalls.size(), k);

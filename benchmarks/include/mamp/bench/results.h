@@ -45,6 +45,7 @@ struct SuiteResults {
   std::string kind;  // "ompl"
   int runs = 0;
   double timeLimit = 0.0;
+  double timeScale = 1.0;    // MAMP_TIME_SCALE in effect: every run had timeLimit x timeScale
   double memoryLimit = 0.0;  // MB per run (OMPL's Benchmark stops a planner past it)
   std::string objective;     // how runs end: first solution, an objective, or the defaults
   bool warm = false;         // PotentialField kept its C-space cache across runs

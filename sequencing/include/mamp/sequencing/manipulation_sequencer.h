@@ -56,6 +56,10 @@ struct Rejection {
   bool isReplay() const { return deadSet != 0; }
 };
 
+/// The failed step behind `rejection`: itself, or for a replay the last step of its proof (followed
+/// through nested replays). `all` is the list `rejection` belongs to.
+const Rejection& lastStepBehind(const std::vector<Rejection>& all, const Rejection& rejection);
+
 /// True when every rejection is a proof: then no sequence can work, and no plan exists.
 bool allProved(const std::vector<Rejection>& rejections);
 
@@ -89,8 +93,9 @@ class ManipulationSequencer {
 
   void setArmStageObserver(ArmStageObserver observer) { armStageObserver_ = std::move(observer); }
 
-  /// Asked before every step run() plans: when it answers true, the search stops where it is and
-  /// run() returns nothing. The rejections then cover only the sequences decided so far.
+  /// Asked before every object step run() plans and before each complete sequence goes to the arm
+  /// stage (whose up to n steps then run to the end): when it answers true, the search stops and
+  /// run() returns nothing. The rejections then cover exactly the sequences decided so far.
   using StopCondition = std::function<bool()>;
   void setStopCondition(StopCondition stop) { stop_ = std::move(stop); }
   /// run() stopped on its stop condition before deciding every sequence.
