@@ -1,6 +1,6 @@
 // NF1 micro-benchmarks on koga1992, per cell: the workspace bitmap (rasterising the obstacles and
 // the objects held still, as WorkspaceNf1Potential does), the NF1 wavefront over it, and the
-// wavefront over an arm's joint grid (GridNf1Potential::prepare), which checks every cell it
+// whole wavefront over an arm's joint grid (GridNf1Potential), which checks every cell it
 // reaches for validity.
 #include <benchmark/benchmark.h>
 
@@ -97,7 +97,8 @@ void BM_Nf1Field(benchmark::State& state) {
 }
 BENCHMARK(BM_Nf1Field)->ArgName("cells")->Arg(64)->Arg(128)->Arg(256)->Arg(512);
 
-// GridNf1Potential::prepare on ARM_1's joint grid (ARM_2 at rest) towards the transit goal of
+// GridNf1Potential's whole wave (prepare, then completeWave) on ARM_1's joint grid (ARM_2 at
+// rest) towards the transit goal of
 // tests/planners/potential_field_test.cpp. `cached_validity` 0: a fresh CellValidity each time,
 // as in a solve (one isValid per reached cell); 1: every cell's validity already known, which
 // leaves the wavefront alone.
@@ -113,15 +114,20 @@ void BM_GridNf1Prepare(benchmark::State& state) {
   const auto never = ob::plannerNonTerminatingCondition();
   CellValidity warm(grid, *si, goal.get());
   GridNf1Potential potential;
-  if (cached) potential.prepare(grid, si, warm, goal.get(), never);
+  if (cached) {
+    potential.prepare(grid, si, warm, goal.get(), never);
+    potential.completeWave();
+  }
   std::uint64_t checks = 0;
   for (auto _ : state) {
     if (cached) {
       bool done = potential.prepare(grid, si, warm, goal.get(), never);
+      potential.completeWave();
       benchmark::DoNotOptimize(done);
     } else {
       CellValidity validity(grid, *si, goal.get());
       bool done = potential.prepare(grid, si, validity, goal.get(), never);
+      potential.completeWave();
       benchmark::DoNotOptimize(done);
       checks += validity.checks();
     }

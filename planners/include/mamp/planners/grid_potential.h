@@ -27,7 +27,9 @@ class GridPotential {
                        const ompl::base::PlannerTerminationCondition& ptc) = 0;
 
   /// U at a cell whose representative state is `state` (lower is closer to the goal). Infinity
-  /// means the cell provably cannot reach the goal, and the search drops it.
+  /// means the cell cannot reach the goal at the grid's resolution, and the search drops it (a
+  /// potential stopped by the solve's condition may also answer infinity: the search then stops
+  /// on that condition too).
   virtual double value(std::size_t cell, const ompl::base::State* state) const = 0;
 };
 
