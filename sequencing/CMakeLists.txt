@@ -22,5 +22,6 @@ add_library(mamp_sequencing SHARED
 mamp_shared_library(mamp_sequencing sequencing)
 target_include_directories(mamp_sequencing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mamp_sequencing
-  PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json)
+  PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json
+  PRIVATE Threads::Threads)  # the parallelizer makes its candidates concurrently
 mamp_set_warnings(mamp_sequencing)

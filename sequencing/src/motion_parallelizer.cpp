@@ -1,10 +1,15 @@
 #include "mamp/sequencing/motion_parallelizer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
+#include <future>
 #include <limits>
 #include <map>
+#include <optional>
+#include <thread>
+#include <utility>
 
 #include <ompl/base/ScopedState.h>
 
@@ -65,6 +70,11 @@ MotionParallelizer::MotionParallelizer(SceneGeometryPtr geometry, PipelineConfig
   maxStep_ = resolvedMaxStep(config_, geometry_->scene().workspace);
 }
 
+std::size_t MotionParallelizer::parallelThreads() const {
+  if (config_.parallelizerThreads > 0) return static_cast<std::size_t>(config_.parallelizerThreads);
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
                                                  const std::vector<int>& sequence,
                                                  ParallelizationReport& report) const {
@@ -106,8 +116,10 @@ ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
   add(waiting);
   add(early);
   const bool distinct = early.waits != waiting.waits;
-  const auto make = [&](const Recipe& recipe, bool checkSteps) {
-    ParallelizationReport steps;
+  // Makes one candidate; its counts go to `steps`, added to the report by the caller in recipe
+  // order (candidates are made concurrently).
+  const auto makeCounted = [&](const Recipe& recipe, bool checkSteps,
+                               ParallelizationReport& steps) {
     Offer offer{recipe, checkSteps, sequential, {}, 0, 0, false};
     if (recipe.overlap == Overlap::None && !recipe.early && recipe.name == "sequential")
       return offer;
@@ -124,21 +136,48 @@ ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
     if (recipe.overlap == Overlap::Backward) overlapBackward(offer.schedule, checkSteps, steps);
     if (recipe.overlap == Overlap::Forward) overlapForward(offer.schedule, checkSteps, steps);
     offer.overlaps = steps.overlaps;
+    return offer;
+  };
+  const auto make = [&](const Recipe& recipe, bool checkSteps) {
+    ParallelizationReport steps;
+    Offer offer = makeCounted(recipe, checkSteps, steps);
     add(steps);
     return offer;
   };
 
   const std::string& strategy = config_.parallelizer;
-  std::vector<Offer> offers;
+  std::vector<Recipe> recipes;
   if (strategy == "backward" || strategy == "best")
-    offers.push_back(make({"backward", false, Overlap::Backward}, false));
+    recipes.push_back({"backward", false, Overlap::Backward});
   if (strategy == "forward" || strategy == "best") {
-    offers.push_back(make({"forward", false, Overlap::Forward}, false));
-    if (distinct)
-      offers.push_back(make({"forward, arms moved early", true, Overlap::Forward}, false));
+    recipes.push_back({"forward", false, Overlap::Forward});
+    if (distinct) recipes.push_back({"forward, arms moved early", true, Overlap::Forward});
   }
-  offers.push_back(make({"returns dropped", false, Overlap::None}, false));
-  offers.push_back(make({"sequential", false, Overlap::None}, false));
+  recipes.push_back({"returns dropped", false, Overlap::None});
+  recipes.push_back({"sequential", false, Overlap::None});
+  // The first round's candidates are independent (each its own copy of a base schedule, judged
+  // by the collision simulation alone, which only reads the scene): they are made on up to
+  // `threads` threads, and the result is the same as made one after the other.
+  std::vector<ParallelizationReport> counts(recipes.size());
+  std::vector<std::optional<Offer>> made(recipes.size());
+  {
+    std::vector<std::future<void>> workers;
+    const std::size_t threads = std::max<std::size_t>(1, parallelThreads());
+    std::atomic<std::size_t> nextRecipe{0};
+    const auto work = [&] {
+      for (std::size_t i; (i = nextRecipe.fetch_add(1)) < recipes.size();)
+        made[i] = makeCounted(recipes[i], false, counts[i]);
+    };
+    for (std::size_t t = 1; t < std::min(threads, recipes.size()); ++t)
+      workers.push_back(std::async(std::launch::async, work));
+    work();
+    for (auto& w : workers) w.get();
+  }
+  std::vector<Offer> offers;
+  for (std::size_t i = 0; i < recipes.size(); ++i) {
+    add(counts[i]);
+    offers.push_back(std::move(*made[i]));
+  }
 
   // Shortest first, each validated whole; the first valid one is the result. A candidate made
   // without checking its steps that fails is made again with each step checked by the validator
@@ -336,11 +375,18 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
     WorldState state;
     std::vector<ArmPose> arms;
   };
+  // Most arms stand still most of the time: each arm's last kinematics is reused while its
+  // configuration is exactly the same.
+  std::vector<std::optional<std::pair<ArmConfig, ArmPose>>> lastKinematics(armCount);
   const auto pose = [&](double t, Posed& p) {
     timeline.posesAt(t, p.state);
     p.arms.resize(armCount);
-    for (int a = 0; a < armCount; ++a)
-      p.arms[a] = forwardKinematics(scene.arms[a], p.state.arms[a]);
+    for (int a = 0; a < armCount; ++a) {
+      auto& last = lastKinematics[a];
+      if (!last || last->first != p.state.arms[a])
+        last.emplace(p.state.arms[a], forwardKinematics(scene.arms[a], p.state.arms[a]));
+      p.arms[a] = last->second;
+    }
   };
   std::vector<Posed> scratch(41);
   const std::function<bool(double, const Posed&, double, const Posed&, int)> bisect =

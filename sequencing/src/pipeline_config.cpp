@@ -5,8 +5,9 @@
 namespace mamp::sequencing {
 
 const std::vector<std::string>& pipelineConfigKeys() {
-  static const std::vector<std::string> keys = {"max_joint_speed", "max_step", "parallelize",
-                                                "parallelizer", "search_time_limit"};
+  static const std::vector<std::string> keys = {"max_joint_speed",      "max_step",
+                                                "parallelize",          "parallelizer",
+                                                "parallelizer_threads", "search_time_limit"};
   return keys;
 }
 
@@ -22,6 +23,15 @@ void readPipelineConfig(const YamlReader& reader, const YAML::Node& node, Pipeli
     if (!(config.searchTimeLimit >= 0.0))
       reader.fail(
           n, "search_time_limit must be 0 (no limit) or a number of seconds, found " + n.Scalar());
+  }
+  if (const auto n = node["parallelizer_threads"]) {
+    const double threads = reader.number(n, "parallelizer_threads");
+    if (!(threads >= 0.0 && threads <= 256.0) || threads != static_cast<int>(threads))
+      reader.fail(n,
+                  "parallelizer_threads must be a whole number from 0 (one per core) to 256, "
+                  "found " +
+                      n.Scalar());
+    config.parallelizerThreads = static_cast<int>(threads);
   }
   if (const auto n = node["parallelizer"]) {
     config.parallelizer = reader.string(n, "parallelizer");

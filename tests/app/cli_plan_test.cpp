@@ -92,6 +92,22 @@ TEST(CliPlan, ExitsFiveWhenTheSearchTimeLimitStopsTheSearch) {
   EXPECT_NE(refused.output.find(dir + "/negative.yaml:1:"), std::string::npos) << refused.output;
 }
 
+TEST(CliPlan, RefusesAParallelizerThreadCountThatIsNotAWholeNumberInRange) {
+  const std::string dir = temporaryDirectory();
+  for (const char* bad : {"-1", "1.5", "257", "many"}) {
+    { std::ofstream(dir + "/threads.yaml") << "parallelizer_threads: " << bad << "\n"; }
+    const auto refused =
+        runMamp("plan " + scene("koga1992.yaml") + " --config " + dir + "/threads.yaml");
+    EXPECT_EQ(refused.exitCode, 2) << bad << ": " << refused.output;
+    EXPECT_NE(refused.output.find(dir + "/threads.yaml:1:"), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find("parallelizer_threads"), std::string::npos) << refused.output;
+  }
+  { std::ofstream(dir + "/one.yaml") << "parallelizer_threads: 1\n"; }
+  const auto planned = runMamp("plan " + scene("koga1992.yaml") + " --config " + dir +
+                               "/one.yaml -o " + dir + "/p.json");
+  EXPECT_EQ(planned.exitCode, 0) << planned.output;
+}
+
 TEST(CliPlan, ExitsFiveWhenNoPlanIsFoundButNotEveryFailureIsProved) {
   // RRTConnect cannot prove that BLOCK's sealed goal is out of reach; it only times out.
   const auto result = runMamp("plan " + scene("no_solution.yaml") + " --config " +

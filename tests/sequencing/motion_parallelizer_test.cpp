@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mamp/core/scene_generator.h"
 #include "mamp/core/scene_loader.h"
 #include "mamp/sequencing/pipeline.h"
 #include "mamp/sequencing/plan_validator.h"
@@ -297,6 +298,64 @@ TEST(Parallelization, TheValidatorAloneKeepsThePlanValid) {
   EXPECT_NE(report.strategy.find("steps checked"), std::string::npos) << report.strategy;
   // And it is still a parallel plan, shorter than the sequential one.
   EXPECT_LT(chosen.plan.makespan, run.result.sequentialMakespan - 1.0);
+}
+
+// The first round of candidates is made on several threads: whatever their number, the plan, the
+// candidates and every count are those of one thread. On bundled and generated scenes.
+TEST(Parallelization, TheThreadCountChangesNothingButTheTime) {
+  std::vector<std::shared_ptr<const SceneGeometry>> scenes;
+  for (const char* file : {"koga1992.yaml", "shared_middle.yaml", "handoff.yaml"})
+    scenes.push_back(planScene(file, "best", false).geometry);
+  for (std::uint64_t seed : {11u, 12u, 13u, 14u}) {
+    SceneGeneratorOptions options;
+    options.seed = seed;
+    options.objects = 3;
+    options.arms = 2 + static_cast<int>(seed % 2);
+    const GeneratedScene generated = generateScene(options);
+    if (generated.scene) scenes.push_back(std::make_shared<const SceneGeometry>(*generated.scene));
+  }
+  ASSERT_GE(scenes.size(), 5u);
+  int compared = 0;
+  for (const auto& geometry : scenes) {
+    PipelineConfig config;
+    config.parallelize = false;
+    const PipelineResult sequential = ManipulationPipeline(geometry, config).run();
+    if (sequential.outcome != PipelineResult::Outcome::Planned) continue;
+    Schedule schedule(geometry->scene());
+    for (const auto& t : sequential.transfers) schedule.appendSequentially(t);
+    std::vector<ParallelizationReport> reports;
+    std::vector<ParallelizedPlan> plans;
+    for (int threads : {1, 2, 5}) {
+      config.parallelizerThreads = threads;
+      ParallelizationReport report;
+      plans.push_back(
+          MotionParallelizer(geometry, config).parallelize(schedule, sequential.sequence, report));
+      reports.push_back(report);
+    }
+    const std::string& name = geometry->scene().name;
+    for (std::size_t k = 1; k < plans.size(); ++k) {
+      EXPECT_TRUE(plans[k].validation.valid()) << name;
+      EXPECT_EQ(plans[k].plan.makespan, plans[0].plan.makespan) << name;
+      ASSERT_EQ(plans[k].plan.frames.size(), plans[0].plan.frames.size()) << name;
+      for (std::size_t f = 0; f < plans[0].plan.frames.size(); ++f) {
+        EXPECT_EQ(plans[k].plan.frames[f].arms, plans[0].plan.frames[f].arms) << name;
+        const auto& a = plans[k].plan.frames[f].objects;
+        const auto& b = plans[0].plan.frames[f].objects;
+        for (std::size_t o = 0; o < a.size(); ++o)
+          EXPECT_TRUE(a[o].x == b[o].x && a[o].y == b[o].y && a[o].theta == b[o].theta) << name;
+      }
+      EXPECT_EQ(reports[k].strategy, reports[0].strategy) << name;
+      EXPECT_EQ(reports[k].simulations, reports[0].simulations) << name;
+      EXPECT_EQ(reports[k].stepsChecked, reports[0].stepsChecked) << name;
+      ASSERT_EQ(reports[k].candidates.size(), reports[0].candidates.size()) << name;
+      for (std::size_t c = 0; c < reports[0].candidates.size(); ++c) {
+        EXPECT_EQ(reports[k].candidates[c].strategy, reports[0].candidates[c].strategy) << name;
+        EXPECT_EQ(reports[k].candidates[c].makespan, reports[0].candidates[c].makespan) << name;
+      }
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 4);
 }
 
 }  // namespace

@@ -96,7 +96,8 @@ class MotionParallelizer {
   bool collisionFree(const Schedule& schedule, double from, double to) const;
 
   /// Replaces the dense simulation that judges each probe (collisionFree). For tests: with a
-  /// check that accepts everything, the validator alone must keep the plans valid.
+  /// check that accepts everything, the validator alone must keep the plans valid. The check may
+  /// be called from several threads at once (parallelizer_threads).
   using ProbeCheck = std::function<bool(const Schedule&, double from, double to)>;
   void setProbeCheck(ProbeCheck check) { probeCheck_ = std::move(check); }
 
@@ -105,6 +106,9 @@ class MotionParallelizer {
   static bool respectsOrder(const Schedule& schedule);
 
  private:
+  /// Threads that make the first round of candidates (parallelizer_threads; 0: the machine's).
+  std::size_t parallelThreads() const;
+
   struct Task {
     std::size_t begin, end;  // motion indices [begin, end)
     std::vector<int> arms;

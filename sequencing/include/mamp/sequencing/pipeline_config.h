@@ -17,6 +17,9 @@ struct PipelineConfig {
   bool parallelize = true;     // motion parallelization (paper, section 6)
   std::string parallelizer =
       "best";  // backward (the paper's) | forward | best (both, keep the shorter)
+  /// Threads making the parallelizer's candidates at once (the results do not depend on it);
+  /// 0: one per core.
+  int parallelizerThreads = 0;
   /// Seconds the sequencing and arm-planning search may take in all; 0: no limit. Past it the
   /// search stops and reports no plan found (a plan may exist).
   double searchTimeLimit = 0.0;
