@@ -8,24 +8,30 @@ Nf1Field::Nf1Field(const OccupancyBitmap& bitmap, const Vec2& goal)
   const auto start = bitmap.cellIndexOf(goal);
   if (!start) return;
   const int w = bitmap.width(), h = bitmap.height();
-  std::vector<int> frontier{*start}, next;
-  frontier.reserve(static_cast<std::size_t>(w + h) * 4);
-  values_[*start] = 0;
-  for (std::uint32_t distance = 1; !frontier.empty(); ++distance) {
-    next.clear();
-    for (int cell : frontier) {
-      const int i = cell % w, j = cell / w;
-      const int candidates[4] = {i > 0 ? cell - 1 : -1, i + 1 < w ? cell + 1 : -1,
-                                 j > 0 ? cell - w : -1, j + 1 < h ? cell + w : -1};
-      for (int n : candidates) {
-        if (n < 0 || values_[n] != kUnreached || bitmap.blocked(n % w, n / w)) continue;
-        values_[n] = distance;
-        next.push_back(n);
-      }
-    }
-    if (!next.empty()) maxReached_ = distance;
-    frontier.swap(next);
+  // One first-in first-out queue of cells, in distance order, on raw storage: this loop runs
+  // for every bitmap cell of every field of every query. The neighbours' coordinates follow from
+  // the cell's (one division per cell, none per neighbour).
+  std::vector<int> queue(values_.size());
+  std::uint32_t* value = values_.data();
+  int* const fifo = queue.data();
+  std::size_t head = 0, tail = 0;
+  value[*start] = 0;
+  fifo[tail++] = *start;
+  while (head < tail) {
+    const int cell = fifo[head++];
+    const std::uint32_t next = value[cell] + 1;
+    const int j = cell / w, i = cell - j * w;
+    const auto visit = [&](int n, int ni, int nj) {
+      if (value[n] != kUnreached || bitmap.blocked(ni, nj)) return;
+      value[n] = next;
+      fifo[tail++] = n;
+    };
+    if (i > 0) visit(cell - 1, i - 1, j);
+    if (i + 1 < w) visit(cell + 1, i + 1, j);
+    if (j > 0) visit(cell - w, i, j - 1);
+    if (j + 1 < h) visit(cell + w, i, j + 1);
   }
+  maxReached_ = value[fifo[tail - 1]];  // the last cell dequeued is the farthest
 }
 
 }  // namespace mamp::planners
