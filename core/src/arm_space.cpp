@@ -70,11 +70,22 @@ ArmValidityChecker::ArmValidityChecker(ob::SpaceInformation* si, SceneGeometryPt
     : ob::StateValidityChecker(si),
       geometry_(std::move(geometry)),
       arm_(arm),
-      arms_(std::move(arms)) {}
+      arms_(std::move(arms)) {
+  for (std::size_t b = 0; b < arms_.size(); ++b) {
+    const int other = static_cast<int>(b);
+    if (other == arm_ || !geometry_->armsMayMeet(arm_, other)) continue;
+    standing_.emplace_back(other, forwardKinematics(geometry_->scene().arms[b], arms_[b]));
+  }
+}
 
 bool ArmValidityChecker::isValid(const ArmConfig& q) const {
   checks_.fetch_add(1, std::memory_order_relaxed);
-  return geometry_->firstArmHit(arm_, q, arms_) < 0;
+  // The same test as SceneGeometry::firstArmHit, with this arm's kinematics worked out once.
+  if (standing_.empty()) return true;
+  const ArmPose pose = forwardKinematics(geometry_->scene().arms[arm_], q);
+  for (const auto& [other, standing] : standing_)
+    if (geometry_->armsCollide(arm_, pose, other, standing)) return false;
+  return true;
 }
 
 bool ArmValidityChecker::isValid(const ob::State* state) const {

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <atomic>
+#include <utility>
+#include <vector>
 
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/StateValidityChecker.h>
@@ -48,6 +50,9 @@ class ArmValidityChecker : public ompl::base::StateValidityChecker, public Ignor
   SceneGeometryPtr geometry_;
   int arm_;
   std::vector<ArmConfig> arms_;
+  /// The arms that stay where they are and can reach this one, with their kinematics: worked
+  /// out once, not at every check.
+  std::vector<std::pair<int, ArmPose>> standing_;
   mutable std::atomic<std::uint64_t> checks_{0};
 };
 
