@@ -91,20 +91,24 @@ TEST(GridNf1Potential, LazyValuesAreThoseOfTheWholeWaveInAnyOrderOfAsking) {
   }
 }
 
-TEST(GridNf1Potential, ChecksOnlyTheCellsAsCloseToTheGoalAsTheOneAsked) {
+TEST(GridNf1Potential, ChecksOnlyTheCellsOnTheWayToTheOneAsked) {
   const ArmGridQuery q;
   const std::vector<double> expected = referenceWave(q);
   const auto never = ob::plannerNonTerminatingCondition();
-  // A cell near the goal: the wave stops at its distance, well short of the whole grid.
+  // A cell eight steps from the goal along q1, with the way there open: the reverse search goes
+  // straight to it. A breadth-first wave would check every cell within eight steps first.
   const std::size_t goalCell = q.grid->cellOf(q.goal.get());
-  const std::size_t near = q.grid->neighbour(goalCell, 1);
-  ASSERT_NE(near, StateGrid::kNoCell);
-  ASSERT_EQ(expected[near], 1.0);
+  std::size_t far = goalCell;
+  for (int k = 0; k < 8; ++k) far = q.grid->neighbour(far, 1);
+  ASSERT_EQ(expected[far], 8.0) << "the way along q1 should be open";
   CellValidity lazy(*q.grid, *q.si, q.goal.get());
   GridNf1Potential potential;
   potential.prepare(*q.grid, q.si, lazy, q.goal.get(), never);
-  EXPECT_EQ(potential.value(near, nullptr), 1.0);
-  EXPECT_LE(lazy.checks(), 2u * q.grid->directionCount());
+  EXPECT_EQ(potential.value(far, nullptr), 8.0);
+  EXPECT_LE(lazy.checks(), 9u * q.grid->directionCount());
+  const auto ball = static_cast<std::size_t>(
+      std::count_if(expected.begin(), expected.end(), [](double v) { return v <= 8.0; }));
+  EXPECT_GT(ball, 2u * lazy.checks());
 
   CellValidity whole(*q.grid, *q.si, q.goal.get());
   GridNf1Potential complete;
@@ -113,7 +117,7 @@ TEST(GridNf1Potential, ChecksOnlyTheCellsAsCloseToTheGoalAsTheOneAsked) {
   const auto reachable = static_cast<std::size_t>(
       std::count_if(expected.begin(), expected.end(), [](double v) { return std::isfinite(v); }));
   EXPECT_EQ(complete.reachedCells(), reachable);
-  EXPECT_GT(whole.checks(), 10u * lazy.checks());
+  EXPECT_GT(whole.checks(), 5u * lazy.checks());
 }
 
 TEST(GridNf1Potential, AFiredConditionStopsTheWave) {

@@ -1,16 +1,18 @@
-// NF1 computed directly over the search grid: a breadth-first wavefront from the goal cell through
-// valid cells (2d-neighbour steps). Free of local minima by construction, and exact about
-// connectivity at the grid's resolution: a cell the wave never reaches cannot reach the goal, so
-// the search drops it. The default for arm spaces, where the grid is small (64^2 cells when the
-// wrist is ignored).
+// NF1 computed directly over the search grid: each cell's distance in neighbour steps to the goal
+// cell through valid cells (2d-neighbour steps). Free of local minima by construction, and exact
+// about connectivity at the grid's resolution: a cell the goal cannot reach gets no value, so the
+// search drops it. The default for arm spaces (64^2 cells when the wrist is ignored).
 //
-// The wave is lazy: prepare() only seeds it at the goal, and value() advances it, one whole
-// distance layer at a time, until the asked cell has its value or the wave has nowhere left to
-// go. A breadth-first wave's values are final when assigned, so the values are those of the full
-// wave; only the cells farther from the goal than the search ever looks are never checked.
+// The distances are worked out lazily, as the search asks for them: a reverse resumable A*
+// (Silver, "Cooperative pathfinding", 2005) from the goal cell towards the first cell asked (the
+// search's start), with the obstacle-free step count as its consistent heuristic. A cell's
+// distance is final when the reverse search closes it, so every value is that of the full
+// breadth-first wavefront, in any order of asking; only cells the search never needs are never
+// checked. Where the way is open this checks a corridor of cells instead of the whole grid.
 #pragma once
 
 #include <cstdint>
+#include <queue>
 #include <vector>
 
 #include "mamp/planners/grid_potential.h"
@@ -25,29 +27,39 @@ class GridNf1Potential : public GridPotential {
                const ompl::base::PlannerTerminationCondition& ptc) override;
   double value(std::size_t cell, const ompl::base::State* state) const override;
 
-  /// Runs the wave to its end (every cell connected to the goal gets its value).
+  /// Works out every distance (every cell connected to the goal is closed).
   void completeWave() const;
-  /// Cells given a value so far (the whole connected component once the wave is complete).
-  std::size_t reachedCells() const { return reached_; }
+  /// Cells whose distance is known so far.
+  std::size_t reachedCells() const { return closedCount_; }
 
  private:
   static constexpr std::uint32_t kUnreached = 0xffffffffu;
-  /// Gives every cell of the next distance layer its value. False when the wave is over.
-  bool advanceLayer() const;
+  struct Open {
+    std::uint32_t f, g;
+    std::size_t cell;
+    bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
+  };
+  /// Aims the reverse search at `target` (its heuristic's cell) and seeds it at the goal.
+  void start(std::size_t target) const;
+  /// Closes one more cell. False when nothing is left open (or the condition fired).
+  bool closeNext() const;
 
-  // The wave's state, advanced by value(): mutable, as the values it reveals were fixed by
-  // prepare()'s inputs (the grid, the validity of its cells and the goal).
+  // The reverse search's state, advanced by value(): mutable, as the distances it reveals were
+  // fixed by prepare()'s inputs (the grid, the validity of its cells and the goal).
   const StateGrid* grid_ = nullptr;
   CellValidity* validity_ = nullptr;
-  // The solve's condition, checked as the wave goes: once it fires, the wave stops and cells it
-  // has not reached read as unreachable (the search then stops on the same condition).
+  // The solve's condition, checked as the search goes: once it fires, the search stops and cells
+  // it has not closed read as unreachable (the planner's search then stops on the same condition).
   const ompl::base::PlannerTerminationCondition* ptc_ = nullptr;
+  std::size_t goalCell_ = 0;
+  mutable bool started_ = false;
   mutable bool stopped_ = false;
+  mutable std::size_t target_ = 0;
+  mutable std::vector<std::uint32_t> g_;  // best known steps from the goal
+  mutable std::vector<bool> closed_;
+  mutable std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open_;
+  mutable std::size_t closedCount_ = 0;
   mutable std::size_t sinceCheck_ = 0;
-  mutable std::vector<std::uint32_t> values_;
-  mutable std::vector<std::size_t> frontier_, next_;
-  mutable std::uint32_t distance_ = 0;
-  mutable std::size_t reached_ = 0;
 };
 
 }  // namespace mamp::planners

@@ -5,6 +5,7 @@
 // other values only, and a cell centre written into a state keeps the state's own ignored values.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -59,13 +60,25 @@ class StateGrid {
   }
   /// Cells differing by at most one step on every axis (wrapping), the cell itself included.
   bool adjacentOrSame(std::size_t a, std::size_t b) const;
+  /// The cell's index along `axis`.
+  unsigned coordinate(std::size_t cell, unsigned axis) const {
+    return static_cast<unsigned>((cell / strides_[axis]) % axes_[axis].cells);
+  }
+  /// The fewest neighbour steps from a to b with nothing in the way (the L1 distance in cells,
+  /// the short way round on wrapping axes).
+  unsigned stepsBetween(std::size_t a, std::size_t b) const {
+    unsigned steps = 0;
+    for (unsigned axis = 0; axis < dimension(); ++axis) {
+      const unsigned ca = coordinate(a, axis), cb = coordinate(b, axis);
+      const unsigned d = ca > cb ? ca - cb : cb - ca;
+      steps += axes_[axis].wraps ? std::min(d, axes_[axis].cells - d) : d;
+    }
+    return steps;
+  }
 
  private:
   void addAxes(const ompl::base::StateSpace* space, bool insideSE2,
                const GridResolution& resolution);
-  unsigned coordinate(std::size_t cell, unsigned axis) const {
-    return static_cast<unsigned>((cell / strides_[axis]) % axes_[axis].cells);
-  }
 
   ompl::base::StateSpacePtr space_;
   std::vector<GridAxis> axes_;
