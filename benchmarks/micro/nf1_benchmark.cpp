@@ -1,7 +1,7 @@
 // NF1 micro-benchmarks on koga1992, per cell: the workspace bitmap (rasterising the obstacles and
 // the objects held still, as WorkspaceNf1Potential does), the NF1 wavefront over it, and the
-// whole wavefront over an arm's joint grid (GridNf1Potential), which checks every cell it
-// reaches for validity.
+// distances over an arm's joint grid (GridNf1Potential, all of them), which checks every cell
+// it reaches for validity.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -97,11 +97,10 @@ void BM_Nf1Field(benchmark::State& state) {
 }
 BENCHMARK(BM_Nf1Field)->ArgName("cells")->Arg(64)->Arg(128)->Arg(256)->Arg(512);
 
-// GridNf1Potential's whole wave (prepare, then completeWave) on ARM_1's joint grid (ARM_2 at
-// rest) towards the transit goal of
-// tests/planners/potential_field_test.cpp. `cached_validity` 0: a fresh CellValidity each time,
-// as in a solve (one isValid per reached cell); 1: every cell's validity already known, which
-// leaves the wavefront alone.
+// GridNf1Potential's every distance (prepare, then completeWave) on ARM_1's joint grid (ARM_2 at
+// rest) towards the transit goal of tests/planners/potential_field_test.cpp: the worst case of
+// its lazy search. `cached_validity` 0: a fresh CellValidity each time (one isValid per reached
+// cell); 1: every cell's validity already known, which leaves the search alone.
 void BM_GridNf1Prepare(benchmark::State& state) {
   const auto& geometry = koga();
   const auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});

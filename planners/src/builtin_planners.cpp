@@ -146,7 +146,7 @@ std::vector<PotentialEntry> builtInPotentials() {
        "else distance",
        {}},
       {"workspace_nf1", "NF1 wavefronts of two control points on a workspace bitmap", {}},
-      {"grid_nf1", "an NF1 wavefront over the search grid itself", {}},
+      {"grid_nf1", "NF1 distances over the search grid itself, worked out as the search asks", {}},
       {"distance", "the distance to the goal", {}},
   };
 }

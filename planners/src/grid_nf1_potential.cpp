@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "mamp/core/timing.h"
+
 namespace mamp::planners {
 
 namespace ob = ompl::base;
@@ -11,10 +13,12 @@ bool GridNf1Potential::prepare(const StateGrid& grid, const ob::SpaceInformation
                                const ob::PlannerTerminationCondition& ptc) {
   grid_ = &grid;
   validity_ = &validity;
-  ptc_ = &ptc;
+  ptc_.emplace(ptc);
   goalCell_ = grid.cellOf(goal);
   started_ = false;
   stopped_ = false;
+  closedCount_ = 0;
+  workSeconds_ = 0.0;
   return true;
 }
 
@@ -33,9 +37,6 @@ void GridNf1Potential::start(std::size_t target) const {
 
 bool GridNf1Potential::closeNext() const {
   while (!open_.empty() && !stopped_) {
-    const Open top = open_.top();
-    open_.pop();
-    if (closed_[top.cell] || top.g != g_[top.cell]) continue;  // a stale entry
     if (++sinceCheck_ == 4096) {
       sinceCheck_ = 0;
       if ((*ptc_)()) {
@@ -43,6 +44,9 @@ bool GridNf1Potential::closeNext() const {
         return false;
       }
     }
+    const Open top = open_.top();
+    open_.pop();
+    if (closed_[top.cell] || top.g != g_[top.cell]) continue;  // a stale entry
     closed_[top.cell] = true;
     ++closedCount_;
     const std::uint32_t g = top.g + 1;
@@ -59,15 +63,24 @@ bool GridNf1Potential::closeNext() const {
 
 void GridNf1Potential::completeWave() const {
   if (!started_) start(goalCell_);
+  const auto began = Clock::now();
   while (closeNext()) {
   }
+  workSeconds_ += secondsSince(began);
 }
 
 double GridNf1Potential::value(std::size_t cell, const ob::State*) const {
+  constexpr double kNoValue = std::numeric_limits<double>::infinity();
+  // A cell with an invalid centre never gets a distance (the goal's excepted): no search for it.
+  if (cell != goalCell_ && !validity_->valid(cell)) return kNoValue;
   if (!started_) start(cell);
-  while (!closed_[cell] && closeNext()) {
+  if (!closed_[cell]) {
+    const auto began = Clock::now();
+    while (!closed_[cell] && closeNext()) {
+    }
+    workSeconds_ += secondsSince(began);
   }
-  return closed_[cell] ? static_cast<double>(g_[cell]) : std::numeric_limits<double>::infinity();
+  return closed_[cell] ? static_cast<double>(g_[cell]) : kNoValue;
 }
 
 }  // namespace mamp::planners

@@ -93,6 +93,9 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
       if (std::isfinite(u)) open.push({u, order++, n, static_cast<std::uint8_t>(d + 1)});
     }
   }
+  // A potential stopped by the condition reads the cells it did not reach as unreachable, which
+  // can empty the open list before the next check here: that is the time limit, not the grid.
+  if (ptc) return Answer::TimeLimit;
   return Answer::Exhausted;
 }
 

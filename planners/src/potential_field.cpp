@@ -287,8 +287,8 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
     counts_.validityChecks = validity_->checks();
     counts_.motionChecks += gridSearch_->motionChecks();
   };
-  // A grid NF1 checks every reachable cell before the search starts. Most transits need a few
-  // dozen cells, so the state-space distance goes first, and the NF1 is only built when that
+  // A grid NF1 pays cell checks of its own for the distances it works out. Most transits need a
+  // few dozen cells, so the state-space distance goes first, and the NF1 is only used when that
   // search has expanded distance_first cells without reaching the goal.
   bool solved = false;
   if (distanceFirst_ > 0 && !customPotential_ && potentialKind() == "grid_nf1") {
@@ -317,6 +317,9 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
     gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_);
     const GridSearch::Answer found = gridSearch_->run(start, goal, ptc);
     tally();
+    // grid_nf1 works its distances out during the search: that time is the potential's too.
+    if (const auto* lazy = dynamic_cast<const GridNf1Potential*>(potential_.get()))
+      counts_.potentialSeconds += lazy->workSeconds();
     if (found != GridSearch::Answer::Solved) {
       counts_.timeLimit = found == GridSearch::Answer::TimeLimit;
       answer_ = PotentialFieldAnswer::NotFoundAtResolution;

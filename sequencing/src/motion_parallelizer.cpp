@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -161,15 +162,22 @@ ParallelizedPlan MotionParallelizer::parallelize(Schedule schedule,
   std::vector<ParallelizationReport> counts(recipes.size());
   std::vector<std::optional<Offer>> made(recipes.size());
   {
-    std::vector<std::future<void>> workers;
-    const std::size_t threads = std::max<std::size_t>(1, parallelThreads());
+    // Declared before the workers: on an exception, the futures' destructors wait for their
+    // threads while what those threads use still exists.
     std::atomic<std::size_t> nextRecipe{0};
     const auto work = [&] {
       for (std::size_t i; (i = nextRecipe.fetch_add(1)) < recipes.size();)
         made[i] = makeCounted(recipes[i], false, counts[i]);
     };
-    for (std::size_t t = 1; t < std::min(threads, recipes.size()); ++t)
-      workers.push_back(std::async(std::launch::async, work));
+    std::vector<std::future<void>> workers;
+    const std::size_t threads = std::max<std::size_t>(1, parallelThreads());
+    for (std::size_t t = 1; t < std::min(threads, recipes.size()); ++t) {
+      try {
+        workers.push_back(std::async(std::launch::async, work));
+      } catch (const std::system_error&) {
+        break;  // no more threads to be had: the ones running (and this one) do the rest
+      }
+    }
     work();
     for (auto& w : workers) w.get();
   }

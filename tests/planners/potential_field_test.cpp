@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <deque>
+#include <limits>
 #include <random>
 
 #include <ompl/base/PlannerData.h>
@@ -273,6 +274,43 @@ TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
   const auto* nf1 = dynamic_cast<const GridNf1Potential*>(planner->potential().get());
   ASSERT_NE(nf1, nullptr);
   EXPECT_LE(planner->expandedCells(), 4 * path->getStateCount());
+}
+
+// A potential cut short by the termination condition reads the cells it did not reach as
+// unreachable; the search's open list then runs dry, and that is the time limit, not "nothing
+// left at this resolution".
+TEST(PotentialField, ASearchEmptiedByAStoppedPotentialReportsTheTimeLimit) {
+  class StoppedPotential : public GridPotential {
+   public:
+    std::string name() const override { return "stopped"; }
+    bool prepare(const StateGrid&, const ob::SpaceInformationPtr&, CellValidity&, const ob::State*,
+                 const ob::PlannerTerminationCondition&) override {
+      return true;
+    }
+    double value(std::size_t, const ob::State*) const override {
+      return std::numeric_limits<double>::infinity();
+    }
+  };
+  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  auto geometry = std::make_shared<SceneGeometry>(scene);
+  auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});
+  ob::ScopedState<> start(si), goal(si);
+  setArmConfig(start.get(), scene.arms[0].rest);
+  setArmConfig(goal.get(), {0.9, 0.4, 0.0});
+  for (const bool fired : {true, false}) {
+    auto planner = std::make_shared<PotentialField>(si);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start.get(), goal.get());
+    planner->setProblemDefinition(pdef);
+    planner->setDirectConnection(false);
+    planner->setPotential(std::make_shared<StoppedPotential>());
+    planner->setup();
+    const ob::PlannerTerminationCondition ptc([fired] { return fired; });
+    EXPECT_EQ(planner->solve(ptc), ob::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(planner->answer(), PotentialFieldAnswer::NotFoundAtResolution);
+    // Without the condition fired, the same dry list is the grid's answer.
+    EXPECT_EQ(planner->counts().timeLimit, fired);
+  }
 }
 
 TEST(PotentialField, RejectsUnknownPotentialAndArbitrationNames) {

@@ -319,6 +319,9 @@ TEST(Parallelization, TheThreadCountChangesNothingButTheTime) {
   for (const auto& geometry : scenes) {
     PipelineConfig config;
     config.parallelize = false;
+    // The direct transits the parallelizer plans must not run out of time in one of the runs and
+    // not in another (a loaded or sanitized machine): a limit they never reach.
+    config.planning.timeLimit = 600.0;
     const PipelineResult sequential = ManipulationPipeline(geometry, config).run();
     if (sequential.outcome != PipelineResult::Outcome::Planned) continue;
     Schedule schedule(geometry->scene());
@@ -344,13 +347,31 @@ TEST(Parallelization, TheThreadCountChangesNothingButTheTime) {
         for (std::size_t o = 0; o < a.size(); ++o)
           EXPECT_TRUE(a[o].x == b[o].x && a[o].y == b[o].y && a[o].theta == b[o].theta) << name;
       }
-      EXPECT_EQ(reports[k].strategy, reports[0].strategy) << name;
-      EXPECT_EQ(reports[k].simulations, reports[0].simulations) << name;
-      EXPECT_EQ(reports[k].stepsChecked, reports[0].stepsChecked) << name;
-      ASSERT_EQ(reports[k].candidates.size(), reports[0].candidates.size()) << name;
-      for (std::size_t c = 0; c < reports[0].candidates.size(); ++c) {
-        EXPECT_EQ(reports[k].candidates[c].strategy, reports[0].candidates[c].strategy) << name;
-        EXPECT_EQ(reports[k].candidates[c].makespan, reports[0].candidates[c].makespan) << name;
+      const ParallelizationReport &a = reports[k], &b = reports[0];
+      EXPECT_EQ(a.strategy, b.strategy) << name;
+      EXPECT_EQ(a.sequentialMakespan, b.sequentialMakespan) << name;
+      EXPECT_EQ(a.parallelMakespan, b.parallelMakespan) << name;
+      EXPECT_EQ(a.mergedReturns, b.mergedReturns) << name;
+      EXPECT_EQ(a.waits, b.waits) << name;
+      EXPECT_EQ(a.simulations, b.simulations) << name;
+      EXPECT_EQ(a.stepsChecked, b.stepsChecked) << name;
+      EXPECT_EQ(a.stepsDiscarded, b.stepsDiscarded) << name;
+      EXPECT_EQ(a.candidatesDiscarded, b.candidatesDiscarded) << name;
+      EXPECT_EQ(a.firstDiscarded, b.firstDiscarded) << name;
+      ASSERT_EQ(a.overlaps.size(), b.overlaps.size()) << name;
+      for (std::size_t o = 0; o < b.overlaps.size(); ++o) {
+        EXPECT_EQ(a.overlaps[o].first, b.overlaps[o].first) << name;
+        EXPECT_EQ(a.overlaps[o].second, b.overlaps[o].second) << name;
+        EXPECT_EQ(a.overlaps[o].firstDuration, b.overlaps[o].firstDuration) << name;
+        EXPECT_EQ(a.overlaps[o].overlap, b.overlaps[o].overlap) << name;
+      }
+      ASSERT_EQ(a.candidates.size(), b.candidates.size()) << name;
+      for (std::size_t c = 0; c < b.candidates.size(); ++c) {
+        EXPECT_EQ(a.candidates[c].strategy, b.candidates[c].strategy) << name;
+        EXPECT_EQ(a.candidates[c].makespan, b.candidates[c].makespan) << name;
+        EXPECT_EQ(a.candidates[c].validated, b.candidates[c].validated) << name;
+        EXPECT_EQ(a.candidates[c].valid, b.candidates[c].valid) << name;
+        EXPECT_EQ(a.candidates[c].firstViolation, b.candidates[c].firstViolation) << name;
       }
     }
     ++compared;

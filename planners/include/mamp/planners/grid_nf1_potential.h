@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <queue>
 #include <vector>
 
@@ -31,6 +32,8 @@ class GridNf1Potential : public GridPotential {
   void completeWave() const;
   /// Cells whose distance is known so far.
   std::size_t reachedCells() const { return closedCount_; }
+  /// Seconds spent working distances out since prepare() (inside the search's calls to value()).
+  double workSeconds() const { return workSeconds_; }
 
  private:
   static constexpr std::uint32_t kUnreached = 0xffffffffu;
@@ -41,16 +44,18 @@ class GridNf1Potential : public GridPotential {
   };
   /// Aims the reverse search at `target` (its heuristic's cell) and seeds it at the goal.
   void start(std::size_t target) const;
-  /// Closes one more cell. False when nothing is left open (or the condition fired).
+  /// Closes one more cell. False when nothing is left open or the condition fired.
   bool closeNext() const;
 
   // The reverse search's state, advanced by value(): mutable, as the distances it reveals were
-  // fixed by prepare()'s inputs (the grid, the validity of its cells and the goal).
+  // fixed by prepare()'s inputs (the grid, the validity of its cells and the goal). The grid and
+  // the CellValidity must outlive the asking: the planner's do, until its next solve or clear().
   const StateGrid* grid_ = nullptr;
   CellValidity* validity_ = nullptr;
-  // The solve's condition, checked as the search goes: once it fires, the search stops and cells
-  // it has not closed read as unreachable (the planner's search then stops on the same condition).
-  const ompl::base::PlannerTerminationCondition* ptc_ = nullptr;
+  // The solve's condition (a copy: a cheap handle), checked as the search goes: once it fires, the
+  // search stops and cells it has not closed read as unreachable, and the grid search reports
+  // the time limit.
+  std::optional<ompl::base::PlannerTerminationCondition> ptc_;
   std::size_t goalCell_ = 0;
   mutable bool started_ = false;
   mutable bool stopped_ = false;
@@ -60,6 +65,7 @@ class GridNf1Potential : public GridPotential {
   mutable std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open_;
   mutable std::size_t closedCount_ = 0;
   mutable std::size_t sinceCheck_ = 0;
+  mutable double workSeconds_ = 0.0;
 };
 
 }  // namespace mamp::planners

@@ -1,7 +1,7 @@
 // The potential U that orders the potential-field planner's best-first search. One small
 // interface, several implementations chosen by the problem (docs/planners.md):
 //   WorkspaceNf1Potential  rigid bodies: navigation functions of control points on a bitmap;
-//   GridNf1Potential       arms (any space): a wavefront over the search grid itself;
+//   GridNf1Potential       arms (any space): NF1 distances over the search grid itself;
 //   DistancePotential      anything else: distance to the goal.
 #pragma once
 
@@ -28,8 +28,8 @@ class GridPotential {
 
   /// U at a cell whose representative state is `state` (lower is closer to the goal). Infinity
   /// means the cell cannot reach the goal at the grid's resolution, and the search drops it (a
-  /// potential stopped by the solve's condition may also answer infinity: the search then stops
-  /// on that condition too).
+  /// potential stopped by the solve's condition may also answer infinity: the search then reports
+  /// the time limit).
   virtual double value(std::size_t cell, const ompl::base::State* state) const = 0;
 };
 
