@@ -30,6 +30,7 @@ add_library(mamp_bench
   src/random_world.cpp
   src/report.cpp
   src/results.cpp
+  src/solve_timer.cpp
   src/suite_loader.cpp
 )
 target_include_directories(mamp_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "mamp/planners/potential_field.h"
 #include "mamp/planners/time_scale.h"
 #include "progress_bar.h"
+#include "solve_timer.h"
 
 namespace mamp::bench {
 
@@ -64,7 +66,9 @@ RunRecord recordOf(const ot::Benchmark::RunProperties& run) {
                           number(run, "path accepted BOOLEAN") > 0.5);
   r.solved = status == ob::PlannerStatus::EXACT_SOLUTION && !rejected;
   r.provedInfeasible = number(run, "proved infeasible BOOLEAN") > 0.5;
-  r.seconds = number(run, "time REAL");
+  // The solve itself when timed by SolveTimer (every planner here), else OMPL's window.
+  r.omplSeconds = number(run, "time REAL");
+  r.seconds = run.count("solve time REAL") ? number(run, "solve time REAL") : r.omplSeconds;
   r.length = r.solved ? number(run, "solution length REAL") : 0.0;
   r.simplifiedLength = r.solved ? number(run, "simplified solution length REAL") : 0.0;
   if (r.solved && r.simplifiedLength <= 0.0) r.simplifiedLength = r.length;
@@ -202,7 +206,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
           progress.step(query.experiment);
         continue;
       }
-      ob::PlannerPtr planner = planners::createPlanner(p.spec, query.si);
+      ob::PlannerPtr planner =
+          std::make_shared<SolveTimer>(planners::createPlanner(p.spec, query.si));
       planner->setName(plannerName(p.label));
       if (suite.firstSolution && suite.objective.empty() &&
           planner->params().hasParam("stop_on_each_solution_improvement"))
@@ -217,7 +222,11 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
     });
     benchmark.setPostRunEvent([](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
       recordPathCheck(planner, run);
-      if (const auto* pf = dynamic_cast<const planners::PotentialField*>(planner.get())) {
+      const auto& timer = static_cast<const SolveTimer&>(*planner);
+      std::ostringstream solveTime;  // to_string's six decimals would round a 20 us run
+      solveTime << std::setprecision(9) << timer.lastSolveSeconds();
+      run["solve time REAL"] = solveTime.str();
+      if (const auto* pf = dynamic_cast<const planners::PotentialField*>(timer.inner().get())) {
         const auto& c = pf->counts();
         run["expanded cells INTEGER"] = std::to_string(c.expanded);
         run["nf1 time REAL"] = std::to_string(c.potentialSeconds);

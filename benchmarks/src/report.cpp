@@ -93,8 +93,10 @@ std::string writeOmplReport(const SuiteResults& results, const std::string& dir)
                "stop_on_each_solution_improvement)"
              : results.objective)
      << "\n"
-     << "- times include each planner's own precomputation (PF: its certified C-space and its "
-        "potential, built inside the timed solve); "
+     << "- times are each planner's solve() itself, timed around it (OMPL's own time, in the "
+        ".log files and as ompl_seconds in results.json, adds starting and joining the "
+        "condition's thread, about 1 ms); they include each planner's own precomputation (PF: its "
+        "certified C-space and its potential, built inside the solve); "
      << (results.warm ? "WARM RUNS (the suite's warm: true): PF keeps its C-space cache across "
                         "runs, so every run after a query's first reuses the layers built before; "
                         "its times are not those of a cold start; "

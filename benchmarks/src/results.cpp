@@ -66,7 +66,8 @@ nlohmann::json toJson(const SuiteResults& results) {
                         {"potential_seconds", r.potentialSeconds},
                         {"status", r.status},
                         {"not_found_at_resolution", r.notFoundAtResolution},
-                        {"cspace_seconds", r.cspaceSeconds}});
+                        {"cspace_seconds", r.cspaceSeconds},
+                        {"ompl_seconds", r.omplSeconds}});
       planners.push_back({{"label", p.label},
                           {"planner", p.plannerName},
                           {"anytime", p.anytime},
@@ -116,7 +117,8 @@ SuiteResults suiteResultsFromJson(const nlohmann::json& j) {
              r.at("seconds").get<double>(), r.at("length").get<double>(),
              r.at("simplified_length").get<double>(), r.at("graph").get<double>(),
              r.at("potential_seconds").get<double>(), r.at("status").get<std::string>(),
-             r.value("not_found_at_resolution", false), r.value("cspace_seconds", 0.0)});
+             r.value("not_found_at_resolution", false), r.value("cspace_seconds", 0.0),
+             r.value("ompl_seconds", 0.0)});
       query.planners.push_back(std::move(planner));
     }
     results.queries.push_back(std::move(query));

@@ -145,7 +145,8 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
       "print(db.execute('select count(*) from runs').fetchone()[0])\n"
       "print(sorted(r[0] for r in db.execute('select distinct name from plannerConfigs')))\n"
       "cols = [c[1] for c in db.execute('pragma table_info(runs)')]\n"
-      "print('expanded_cells' in cols, 'nf1_time' in cols, 'proved_infeasible' in cols)\n");
+      "print('expanded_cells' in cols, 'nf1_time' in cols, 'proved_infeasible' in cols, "
+      "'solve_time' in cols)\n");
   std::istringstream lines(counts);
   std::string experiments, runs, planners, columns;
   std::getline(lines, experiments);
@@ -156,7 +157,8 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
   EXPECT_EQ(runs, "8") << counts;  // 2 queries x 2 planners x 2 runs
   EXPECT_NE(planners.find("pf"), std::string::npos) << counts;
   EXPECT_NE(planners.find("rrtc"), std::string::npos) << counts;
-  EXPECT_EQ(columns, "True True True") << counts;  // PF's own run properties reach the database
+  EXPECT_EQ(columns, "True True True True")
+      << counts;  // PF's own run properties reach the database
 
   const auto json = readJson(fs::path(out) / "results.json");
   ASSERT_EQ(json["queries"].size(), 2u);
@@ -164,8 +166,12 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
     ASSERT_EQ(q["planners"].size(), 2u);
     for (const auto& p : q["planners"]) {
       ASSERT_EQ(p["runs"].size(), 2u);
-      for (const auto& r : p["runs"])
+      for (const auto& r : p["runs"]) {
         EXPECT_TRUE(r["solved"].get<bool>()) << q["label"] << " " << p["label"];
+        // The time is the solve itself: positive, and inside OMPL's window around it.
+        EXPECT_GT(r["seconds"].get<double>(), 0.0);
+        EXPECT_LE(r["seconds"].get<double>(), r["ompl_seconds"].get<double>());
+      }
     }
   }
   // OBJ_3's query cannot go straight: PotentialField searches, and its expanded cells are recorded.

@@ -14,7 +14,7 @@ namespace mamp::bench {
 struct RunRecord {
   bool solved = false;
   bool provedInfeasible = false;  // PotentialField proved that no path exists
-  double seconds = 0.0;
+  double seconds = 0.0;           // the planner's solve() itself (bench/src/solve_timer.h)
   double length = 0.0;            // raw path length, when solved
   double simplifiedLength = 0.0;  // after OMPL's simplification, when solved
   double graph = 0.0;             // planner graph states; PotentialField: expanded cells
@@ -23,6 +23,8 @@ struct RunRecord {
   /// PotentialField: neither solved nor proved within its time or refinement limit.
   bool notFoundAtResolution = false;
   double cspaceSeconds = 0.0;  // PotentialField: building its certified C-space
+  /// OMPL's own "time REAL": solve() plus starting and joining the condition's thread.
+  double omplSeconds = 0.0;
 };
 
 struct PlannerResults {

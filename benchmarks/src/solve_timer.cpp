@@ -1,0 +1,58 @@
+#include "solve_timer.h"
+
+#include <chrono>
+
+namespace mamp::bench {
+
+namespace ob = ompl::base;
+
+SolveTimer::SolveTimer(ob::PlannerPtr inner)
+    : ob::Planner(inner->getSpaceInformation(), inner->getName()), inner_(std::move(inner)) {
+  params_.include(inner_->params());  // shared, not copied: setting one here sets it there
+  copyInnerProperties();
+}
+
+void SolveTimer::copyInnerProperties() {
+  specs_ = inner_->getSpecs();
+  plannerProgressProperties_ = inner_->getPlannerProgressProperties();
+}
+
+ob::PlannerStatus SolveTimer::solve(const ob::PlannerTerminationCondition& ptc) {
+  lastSolveSeconds_ = 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = inner_->solve(ptc);
+  lastSolveSeconds_ =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return status;
+}
+
+void SolveTimer::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
+  ob::Planner::setProblemDefinition(pdef);
+  inner_->setProblemDefinition(pdef);
+}
+
+void SolveTimer::clear() {
+  ob::Planner::clear();
+  inner_->clear();
+}
+
+void SolveTimer::clearQuery() {
+  ob::Planner::clearQuery();
+  inner_->clearQuery();
+}
+
+void SolveTimer::getPlannerData(ob::PlannerData& data) const {
+  inner_->getPlannerData(data);
+}
+
+void SolveTimer::checkValidity() {
+  inner_->checkValidity();
+}
+
+void SolveTimer::setup() {
+  ob::Planner::setup();
+  inner_->setup();
+  copyInnerProperties();  // a planner may declare some only once it knows its space
+}
+
+}  // namespace mamp::bench
