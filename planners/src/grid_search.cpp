@@ -9,8 +9,19 @@ namespace mamp::planners {
 namespace ob = ompl::base;
 
 GridSearch::GridSearch(const ob::SpaceInformationPtr& si, const StateGrid& grid,
-                       const GridPotential& potential, CellValidity& validity)
-    : si_(si), grid_(grid), potential_(potential), validity_(validity) {}
+                       const GridPotential& potential, CellValidity& validity, MotionMemo* memo)
+    : si_(si), grid_(grid), potential_(potential), validity_(validity), memo_(memo) {}
+
+bool GridSearch::motionFree(const ob::State* from, const ob::State* to, MotionMemo::Known* known) {
+  if (known && *known != MotionMemo::Known::Unknown) {
+    ++motionsRecalled_;
+    return *known == MotionMemo::Known::Free;
+  }
+  ++motionChecks_;
+  const bool free = si_->checkMotion(from, to);
+  if (known) *known = free ? MotionMemo::Known::Free : MotionMemo::Known::Blocked;
+  return free;
+}
 
 GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal,
                                    const ob::PlannerTerminationCondition& ptc,
@@ -59,8 +70,9 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
         from = scratch.current;
       }
       grid_.cellCenter(cell, scratch.next);
-      ++motionChecks_;
-      if (!si_->checkMotion(from, scratch.next)) continue;
+      if (!motionFree(from, scratch.next,
+                      memo_ ? &memo_->into(cell, entry.direction - 1u) : nullptr))
+        continue;
       parentDirection_[cell] = entry.direction;
       ++reached_;
     }
@@ -72,8 +84,7 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
       current = scratch.current;
     }
     if (grid_.adjacentOrSame(cell, goalCell)) {
-      ++motionChecks_;
-      if (si_->checkMotion(current, goal)) {
+      if (motionFree(current, goal, memo_ ? &memo_->toGoal(cell) : nullptr)) {
         for (std::size_t c = cell; c != startCell_;
              c = grid_.neighbour(c, StateGrid::opposite(parentDirection_[c] - 1u)))
           pathCells_.push_back(c);

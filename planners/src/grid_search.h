@@ -18,12 +18,31 @@
 
 namespace mamp::planners {
 
+/// What the moves of one query's searches are known to be, so that a second search on the same
+/// grid (the NF1 search after distance_first gave up) does not sweep them again. A move is named
+/// by the cell it enters and the step that enters it: its parent, and so its start (a cell centre,
+/// or the exact start for the start cell), follow from those. The last slot of a cell is its move
+/// to the exact goal.
+class MotionMemo {
+ public:
+  enum class Known : std::uint8_t { Unknown, Free, Blocked };
+  MotionMemo(std::size_t cells, unsigned directions)
+      : slots_(directions + 1u), known_(cells * slots_, Known::Unknown) {}
+  Known& into(std::size_t cell, unsigned direction) { return known_[cell * slots_ + direction]; }
+  Known& toGoal(std::size_t cell) { return known_[cell * slots_ + slots_ - 1u]; }
+
+ private:
+  std::size_t slots_;
+  std::vector<Known> known_;
+};
+
 class GridSearch {
  public:
   enum class Answer { Solved, Exhausted, TimeLimit, ExpansionLimit };
 
+  /// `memo`, if given, must outlive the search and belong to the same grid, start and goal.
   GridSearch(const ompl::base::SpaceInformationPtr& si, const StateGrid& grid,
-             const GridPotential& potential, CellValidity& validity);
+             const GridPotential& potential, CellValidity& validity, MotionMemo* memo = nullptr);
 
   /// Gives up with ExpansionLimit after `maxExpansions` cells.
   Answer run(const ompl::base::State* start, const ompl::base::State* goal,
@@ -40,8 +59,14 @@ class GridSearch {
   std::uint64_t expanded() const { return expanded_; }
   std::uint64_t reached() const { return reached_; }
   std::uint64_t motionChecks() const { return motionChecks_; }
+  /// Moves the memo already knew (not checked again).
+  std::uint64_t motionsRecalled() const { return motionsRecalled_; }
 
  private:
+  /// checkMotion through the memo (`known` is its slot for this move, or nullptr).
+  bool motionFree(const ompl::base::State* from, const ompl::base::State* to,
+                  MotionMemo::Known* known);
+
   struct OpenCell {
     double potential;
     std::uint64_t order;
@@ -56,10 +81,11 @@ class GridSearch {
   const StateGrid& grid_;
   const GridPotential& potential_;
   CellValidity& validity_;
+  MotionMemo* memo_;
   std::vector<std::uint8_t> parentDirection_;
   std::vector<std::size_t> pathCells_;
   std::size_t startCell_ = StateGrid::kNoCell;
-  std::uint64_t expanded_ = 0, reached_ = 0, motionChecks_ = 0, pops_ = 0;
+  std::uint64_t expanded_ = 0, reached_ = 0, motionChecks_ = 0, motionsRecalled_ = 0, pops_ = 0;
 };
 
 }  // namespace mamp::planners

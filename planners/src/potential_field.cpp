@@ -286,15 +286,20 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
     counts_.reached += gridSearch_->reached();
     counts_.validityChecks = validity_->checks();
     counts_.motionChecks += gridSearch_->motionChecks();
+    counts_.motionsRecalled += gridSearch_->motionsRecalled();
   };
   // A grid NF1 pays cell checks of its own for the distances it works out. Most transits need a
   // few dozen cells, so the state-space distance goes first, and the NF1 is only used when that
   // search has expanded distance_first cells without reaching the goal.
+  // The NF1 search after it meets many of the same moves: what they are is kept between the two.
   bool solved = false;
+  std::unique_ptr<MotionMemo> memo;
   if (distanceFirst_ > 0 && !customPotential_ && potentialKind() == "grid_nf1") {
+    memo = std::make_unique<MotionMemo>(grid_->cellCount(), grid_->directionCount());
     distanceFirstPotential_ = std::make_shared<DistancePotential>();
     distanceFirstPotential_->prepare(*grid_, si_, *validity_, goal, ptc);
-    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *distanceFirstPotential_, *validity_);
+    gridSearch_ =
+        std::make_unique<GridSearch>(si_, *grid_, *distanceFirstPotential_, *validity_, memo.get());
     const GridSearch::Answer quick = gridSearch_->run(start, goal, ptc, distanceFirst_);
     tally();
     if (quick == GridSearch::Answer::TimeLimit) {
@@ -314,7 +319,7 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
       answer_ = PotentialFieldAnswer::NotFoundAtResolution;
       return ob::PlannerStatus::TIMEOUT;
     }
-    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_);
+    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_, memo.get());
     const GridSearch::Answer found = gridSearch_->run(start, goal, ptc);
     tally();
     // grid_nf1 works its distances out during the search: that time is the potential's too.

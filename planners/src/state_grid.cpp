@@ -25,8 +25,8 @@ StateGrid::StateGrid(const ob::StateSpacePtr& space, const GridResolution& resol
     std::vector<GridAxis> kept;
     for (const GridAxis& axis : axes_)
       if (axis.value >= leaveOut.size() || !leaveOut[axis.value]) kept.push_back(axis);
-    leavesValuesOut_ = kept.size() != axes_.size() && !kept.empty();
-    if (leavesValuesOut_) axes_ = std::move(kept);
+    const bool leavesValuesOut = kept.size() != axes_.size() && !kept.empty();
+    if (leavesValuesOut) axes_ = std::move(kept);
   }
   scratch_.resize(values);
   strides_.resize(axes_.size());
@@ -79,11 +79,12 @@ std::size_t StateGrid::cellOf(const ob::State* state) const {
 }
 
 void StateGrid::cellCenter(std::size_t cell, ob::State* state) const {
-  if (leavesValuesOut_) space_->copyToReals(scratch_, state);
+  // Each axis's value written where it lives: no round trip of the whole state through reals
+  // (the search writes a centre for every cell it queues).
+  const std::vector<ob::StateSpace::ValueLocation>& locations = space_->getValueLocations();
   for (std::size_t k = 0; k < axes_.size(); ++k)
-    scratch_[axes_[k].value] =
+    *space_->getValueAddressAtLocation(state, locations[axes_[k].value]) =
         axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
-  space_->copyFromReals(state, scratch_);
 }
 
 std::size_t StateGrid::neighbour(std::size_t cell, unsigned direction) const {

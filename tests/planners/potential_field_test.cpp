@@ -276,6 +276,43 @@ TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
   EXPECT_LE(planner->expandedCells(), 4 * path->getStateCount());
 }
 
+// When the distance search gives up, the NF1 search after it takes the moves the first one
+// checked from their record: the same path as an NF1 search alone, with those moves not swept
+// again.
+TEST(PotentialField, TheNf1SearchRecallsTheMovesTheDistanceSearchChecked) {
+  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  auto geometry = std::make_shared<SceneGeometry>(scene);
+  auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});
+  ob::ScopedState<> start(si), goal(si);
+  setArmConfig(start.get(), scene.arms[0].rest);
+  setArmConfig(goal.get(), {0.9, 0.4, 0.0});
+  auto solve = [&](unsigned distanceFirst) {
+    auto planner = std::make_shared<PotentialField>(si);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(start.get(), goal.get());
+    planner->setProblemDefinition(pdef);
+    planner->setDirectConnection(false);
+    planner->setDistanceFirst(distanceFirst);
+    planner->setup();
+    EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0 * plannerTimeScale())),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    return std::make_pair(planner, pdef);
+  };
+  const auto [alone, alonePdef] = solve(0);
+  const auto [after, afterPdef] = solve(24);  // gives up: the NF1 search alone expands 36
+  EXPECT_EQ(after->expandedCells(), 24u + alone->expandedCells());
+  ASSERT_TRUE(alonePdef->hasExactSolution() && afterPdef->hasExactSolution());
+  EXPECT_EQ(alone->counts().motionsRecalled, 0u);
+  EXPECT_GT(after->counts().motionsRecalled, 0u);
+  const auto* a = alonePdef->getSolutionPath()->as<og::PathGeometric>();
+  const auto* b = afterPdef->getSolutionPath()->as<og::PathGeometric>();
+  ASSERT_EQ(a->getStateCount(), b->getStateCount());
+  for (std::size_t i = 0; i < a->getStateCount(); ++i)
+    EXPECT_EQ(si->distance(a->getState(i), b->getState(i)), 0.0) << i;
+  for (std::size_t i = 0; i + 1 < b->getStateCount(); ++i)
+    EXPECT_TRUE(si->checkMotion(b->getState(i), b->getState(i + 1))) << i;
+}
+
 // A potential cut short by the termination condition reads the cells it did not reach as
 // unreachable; the search's open list then runs dry, and that is the time limit, not "nothing
 // left at this resolution".

@@ -124,15 +124,16 @@ class PotentialField : public ompl::base::Planner {
 
   /// What the last solve did, for reports and benchmarks.
   struct Counts {
-    std::uint64_t expanded = 0;        // cells taken off the open list and entered
-    std::uint64_t reached = 0;         // cells entered (the search tree's vertices)
-    std::uint64_t validityChecks = 0;  // isValid calls on cells
-    std::uint64_t motionChecks = 0;    // checkMotion calls
-    std::uint64_t freeMoves = 0;       // moves between EMPTY cells needing no check
-    std::uint64_t splits = 0;          // cells split (certified space)
-    unsigned deepestLevel = 0;         // refinement level reached
-    bool certified = false;            // the certified search ran
-    bool timeLimit = false;            // stopped by the termination condition
+    std::uint64_t expanded = 0;         // cells taken off the open list and entered
+    std::uint64_t reached = 0;          // cells entered (the search tree's vertices)
+    std::uint64_t validityChecks = 0;   // isValid calls on cells
+    std::uint64_t motionChecks = 0;     // checkMotion calls
+    std::uint64_t motionsRecalled = 0;  // moves a later search knew from an earlier one's checks
+    std::uint64_t freeMoves = 0;        // moves between EMPTY cells needing no check
+    std::uint64_t splits = 0;           // cells split (certified space)
+    unsigned deepestLevel = 0;          // refinement level reached
+    bool certified = false;             // the certified search ran
+    bool timeLimit = false;             // stopped by the termination condition
     std::uint64_t fullCells = 0, emptyCells = 0, mixedCells = 0;  // level-0 classes
     unsigned layersBuilt = 0, layersReused = 0;                   // C-space layers
     std::uint64_t cellsClassified = 0;  // cells classified one at a time (not rasterised)

@@ -82,7 +82,6 @@ class StateGrid {
 
   ompl::base::StateSpacePtr space_;
   std::vector<GridAxis> axes_;
-  bool leavesValuesOut_ = false;
   std::vector<std::size_t> strides_;
   std::size_t cellCount_ = 0;
   mutable std::vector<double> scratch_;  // reals of one state; the planner is single-threaded
