@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -416,7 +417,11 @@ class PlanParser {
 
 class PlanWriter {
  public:
-  PlanWriter(const Plan& plan, const Scene& scene) : plan_(plan), scene_(scene) {}
+  PlanWriter(const Plan& plan, const Scene& scene) : plan_(plan), scene_(scene) {
+    // Every frame names every arm and object: their JSON strings are made once.
+    for (const auto& arm : scene_.arms) quotedArms_.push_back(json(arm.name).dump());
+    for (const auto& object : scene_.objects) quotedObjects_.push_back(json(object.name).dump());
+  }
 
   std::string write() {
     out_ += "{\n  \"format\": ";
@@ -461,9 +466,15 @@ class PlanWriter {
 
   void string(const std::string& text) { out_ += json(text).dump(); }
 
-  void number(double value, const std::string& what) {
-    if (!std::isfinite(value)) invalid(what + " is not finite");
-    out_ += json(value).dump();
+  /// The shortest text that reads back as the same double, with ".0" on whole numbers as
+  /// nlohmann's dump writes them. Written in place: a plan has tens of thousands of numbers.
+  void number(double value, const std::string& what, const char* suffix = "") {
+    if (!std::isfinite(value)) invalid(what + suffix + " is not finite");
+    std::array<char, 32> text;
+    const auto written = std::to_chars(text.data(), text.data() + text.size(), value);
+    const std::string_view digits(text.data(), static_cast<std::size_t>(written.ptr - text.data()));
+    out_ += digits;
+    if (digits.find_first_of(".e") == std::string_view::npos) out_ += ".0";
   }
 
   const std::string& armName(int arm, const std::string& what) const {
@@ -501,13 +512,13 @@ class PlanWriter {
     out_ += "}";
   }
 
-  void triple(double a, double b, double c, const std::string& what) {
+  void triple(double a, double b, double c, const std::string& what, const char* suffix) {
     out_ += "[";
-    number(a, what);
+    number(a, what, suffix);
     out_ += ", ";
-    number(b, what);
+    number(b, what, suffix);
     out_ += ", ";
-    number(c, what);
+    number(c, what, suffix);
     out_ += "]";
   }
 
@@ -517,37 +528,38 @@ class PlanWriter {
         f.objects.size() != scene_.objects.size())
       invalid(what + " does not have one entry per scene arm and object");
     out_ += "{\"t\": ";
-    number(f.t, what + ".t");
+    number(f.t, what, ".t");
     out_ += ", \"arms\": {";
     for (std::size_t a = 0; a < f.arms.size(); ++a) {
       if (a) out_ += ", ";
-      string(scene_.arms[a].name);
+      out_ += quotedArms_[a];
       out_ += ": ";
-      triple(f.arms[a][0], f.arms[a][1], f.arms[a][2], what + ".arms");
+      triple(f.arms[a][0], f.arms[a][1], f.arms[a][2], what, ".arms");
     }
     out_ += "}, \"objects\": {";
     for (std::size_t o = 0; o < f.objects.size(); ++o) {
       if (o) out_ += ", ";
-      string(scene_.objects[o].name);
+      out_ += quotedObjects_[o];
       out_ += ": ";
-      triple(f.objects[o].x, f.objects[o].y, f.objects[o].theta, what + ".objects");
+      triple(f.objects[o].x, f.objects[o].y, f.objects[o].theta, what, ".objects");
     }
     out_ += "}, \"holding\": {";
     for (std::size_t a = 0; a < f.holding.size(); ++a) {
       if (a) out_ += ", ";
-      string(scene_.arms[a].name);
+      out_ += quotedArms_[a];
       out_ += ": ";
       const auto& held = f.holding[a];
       if (!held) {
         out_ += "null";
         continue;
       }
-      const std::string& name = objectName(held->object, what + ".holding");
+      if (held->object < 0 || held->object >= static_cast<int>(scene_.objects.size()))
+        objectName(held->object, what + ".holding");  // throws, naming the index
       if (held->grasp < 0 ||
           held->grasp >= static_cast<int>(scene_.objects[held->object].grasps.size()))
         invalid(what + ".holding: grasp index " + std::to_string(held->grasp) + " out of range");
       out_ += "{\"object\": ";
-      string(name);
+      out_ += quotedObjects_[static_cast<std::size_t>(held->object)];
       out_ += ", \"grasp\": " + std::to_string(held->grasp) + "}";
     }
     out_ += "}}";
@@ -555,6 +567,7 @@ class PlanWriter {
 
   const Plan& plan_;
   const Scene& scene_;
+  std::vector<std::string> quotedArms_, quotedObjects_;
   std::string out_;
 };
 
