@@ -22,6 +22,9 @@ struct Pose2 {
 
 /// Wraps an angle into [-pi, pi).
 inline double wrapAngle(double angle) {
+  // Most angles are already in range (fmod costs tens of instructions, and is called for every
+  // joint of every interpolated arm configuration).
+  if (angle >= -kPi && angle < kPi) return angle;
   double wrapped = std::fmod(angle + kPi, kTwoPi);
   if (wrapped < 0.0) wrapped += kTwoPi;
   return wrapped - kPi;
