@@ -1,12 +1,11 @@
 #include "mamp/core/collision.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/capsule.h>
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 
 #include "mamp/core/convex_decomposition.h"
 
@@ -59,28 +58,20 @@ const fcl::CollisionRequestd& wallRequest() {
   return request;
 }
 
-fcl::Transform3d capsuleTransform(const Capsule& c) {
-  const Vec2 axis = c.b - c.a;
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  // fcl::Capsule lies along its local z axis: turn z onto x, then x onto the segment.
-  tf.linear() = (Eigen::AngleAxisd(std::atan2(axis.y(), axis.x()), fcl::Vector3d::UnitZ()) *
-                 Eigen::AngleAxisd(kPi / 2.0, fcl::Vector3d::UnitY()))
-                    .toRotationMatrix();
-  const Vec2 mid = 0.5 * (c.a + c.b);
-  tf.translation() = fcl::Vector3d(mid.x(), mid.y(), 0.0);
-  return tf;
+double squaredDistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).squaredNorm();
 }
 
-const fcl::DistanceRequestd& capsuleDistanceRequest() {
-  static const fcl::DistanceRequestd request = [] {
-    fcl::DistanceRequestd r;
-    r.enable_nearest_points = false;
-    r.enable_signed_distance = false;
-    // GST_INDEP has a closed form for capsule pairs (segment-segment distance minus the radii).
-    r.gjk_solver_type = fcl::GST_INDEP;
-    return r;
-  }();
-  return request;
+/// The segments cross at a point inside both (a touch or collinear overlap is left to the
+/// distances, which are 0 there).
+bool segmentsCross(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
+  const double d0 = cross(a1 - a0, b0 - a0), d1 = cross(a1 - a0, b1 - a0);
+  const double d2 = cross(b1 - b0, a0 - b0), d3 = cross(b1 - b0, a1 - b0);
+  return ((d0 > 0.0 && d1 < 0.0) || (d0 < 0.0 && d1 > 0.0)) &&
+         ((d2 > 0.0 && d3 < 0.0) || (d2 < 0.0 && d3 > 0.0));
 }
 
 }  // namespace
@@ -135,11 +126,16 @@ bool shapesCollide(const CollisionShape& a, const Pose2& poseA, const CollisionS
 
 bool capsulesCollide(const Capsule& a, const Capsule& b) {
   if (!a.bounds().overlaps(b.bounds())) return false;
-  const fcl::Capsuled shapeA(a.radius, (a.b - a.a).norm());
-  const fcl::Capsuled shapeB(b.radius, (b.b - b.a).norm());
-  fcl::DistanceResultd result;
-  return fcl::distance(&shapeA, capsuleTransform(a), &shapeB, capsuleTransform(b),
-                       capsuleDistanceRequest(), result) <= 0.0;
+  // Two planar capsules meet when their centre segments come within the sum of the radii: the
+  // segments' distance is the smallest of the four end-to-segment distances unless they cross.
+  // In closed form: this is the hottest test of arm planning (links against links), and FCL's
+  // capsule distance costs twenty times as much for the same answer.
+  if (segmentsCross(a.a, a.b, b.a, b.b)) return true;
+  const double reach = a.radius + b.radius;
+  const double closest2 =
+      std::min({squaredDistanceToSegment(a.a, b.a, b.b), squaredDistanceToSegment(a.b, b.a, b.b),
+                squaredDistanceToSegment(b.a, a.a, a.b), squaredDistanceToSegment(b.b, a.a, a.b)});
+  return closest2 <= reach * reach;
 }
 
 }  // namespace mamp

@@ -1,8 +1,9 @@
 // The collision engine adapter: the one place that talks to FCL. A body's outline is extruded
 // into walls (an fcl::BVHModel<OBBRSS> of triangles) and two bodies collide when FCL finds their
 // walls crossing, or when one outline lies inside the other (a point-in-polygon test on one vertex
-// of each settles that case, which walls cannot see). Arm links are fcl::Capsuled, tested with
-// FCL's closed-form capsule distance (GST_INDEP).
+// of each settles that case, which walls cannot see). Arm links are capsules, tested in closed
+// form in the plane (the distance between their centre segments against the sum of the radii):
+// FCL's capsule distance gave the same answers at twenty times the cost.
 // FCL 0.7's GJK is not used for polygons: with its default libccd solver it reports contacts up to
 // ~0.05 apart for Convex pairs, and its own GJK (GST_INDEP) misses penetrations (0.02 deep seen)
 // when it stops on a support point it had dropped from its simplex.
