@@ -74,6 +74,14 @@ bool segmentsCross(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b
          ((d2 > 0.0 && d3 < 0.0) || (d2 < 0.0 && d3 > 0.0));
 }
 
+/// The squared distance between the segments: 0 if they cross, else the smallest of the four
+/// end-to-segment distances.
+double squaredSegmentsDistance(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1) {
+  if (segmentsCross(a0, a1, b0, b1)) return 0.0;
+  return std::min({squaredDistanceToSegment(a0, b0, b1), squaredDistanceToSegment(a1, b0, b1),
+                   squaredDistanceToSegment(b0, a0, a1), squaredDistanceToSegment(b1, a0, a1)});
+}
+
 }  // namespace
 
 struct CollisionShape::Impl {
@@ -126,16 +134,14 @@ bool shapesCollide(const CollisionShape& a, const Pose2& poseA, const CollisionS
 
 bool capsulesCollide(const Capsule& a, const Capsule& b) {
   if (!a.bounds().overlaps(b.bounds())) return false;
-  // Two planar capsules meet when their centre segments come within the sum of the radii: the
-  // segments' distance is the smallest of the four end-to-segment distances unless they cross.
-  // In closed form: this is the hottest test of arm planning (links against links), and FCL's
-  // capsule distance costs twenty times as much for the same answer.
-  if (segmentsCross(a.a, a.b, b.a, b.b)) return true;
+  // In closed form in the plane: this is the hottest test of arm planning (links against links),
+  // and FCL's 3-D capsule distance costs twenty times as much for the same answer.
   const double reach = a.radius + b.radius;
-  const double closest2 =
-      std::min({squaredDistanceToSegment(a.a, b.a, b.b), squaredDistanceToSegment(a.b, b.a, b.b),
-                squaredDistanceToSegment(b.a, a.a, a.b), squaredDistanceToSegment(b.b, a.a, a.b)});
-  return closest2 <= reach * reach;
+  return squaredSegmentsDistance(a.a, a.b, b.a, b.b) <= reach * reach;
+}
+
+double capsuleSeparation(const Capsule& a, const Capsule& b) {
+  return std::sqrt(squaredSegmentsDistance(a.a, a.b, b.a, b.b)) - a.radius - b.radius;
 }
 
 }  // namespace mamp

@@ -1,5 +1,8 @@
 #include "mamp/core/scene_geometry.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "mamp/core/arm_kinematics.h"
 #include "mamp/core/exact_geometry.h"
 
@@ -88,6 +91,18 @@ bool SceneGeometry::armsCollide(int a, const ArmPose& pa, int b, const ArmPose& 
       if (capsulesCollide(la, lb)) return true;
   }
   return false;
+}
+
+double SceneGeometry::armsSeparation(int a, const ArmPose& pa, int b, const ArmPose& pb) const {
+  if (!armsMayMeet(a, b)) return std::numeric_limits<double>::infinity();
+  auto linksA = linkCapsules(scene_.arms[a], pa);
+  const auto linksB = linkCapsules(scene_.arms[b], pb);
+  double separation = std::numeric_limits<double>::infinity();
+  for (auto& la : linksA) {
+    la.radius += 2.0 * clearance_;  // as armsCollide
+    for (const auto& lb : linksB) separation = std::min(separation, capsuleSeparation(la, lb));
+  }
+  return separation;
 }
 
 int SceneGeometry::firstArmHit(int a, const ArmConfig& qa, const std::vector<ArmConfig>& arms,

@@ -396,11 +396,34 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
       p.arms[a] = last->second;
     }
   };
+  // Conservative advancement: with no object moving, only arm pairs are checked, and along a
+  // span (one joint-space segment per arm: the spans never straddle a waypoint) no point of a
+  // link moves farther than maxLinkDisplacement. Arms farther apart at its start than both can
+  // move are clear at every sample the bisection would take in it.
+  const auto armsApartThroughout = [&](const Posed& a, const Posed& b) {
+    for (int o = 0; o < objectCount; ++o) {
+      const Pose2 &pa = a.state.objects[o], &pb = b.state.objects[o];
+      if (pa.x != pb.x || pa.y != pb.y || pa.theta != pb.theta) return false;
+    }
+    for (int i = 0; i < armCount; ++i) {
+      const bool iMoves = a.state.arms[i] != b.state.arms[i];
+      for (int j = i + 1; j < armCount; ++j) {
+        const bool jMoves = a.state.arms[j] != b.state.arms[j];
+        if (!iMoves && !jMoves) continue;
+        const double reach =
+            (iMoves ? maxLinkDisplacement(scene.arms[i], a.state.arms[i], b.state.arms[i]) : 0.0) +
+            (jMoves ? maxLinkDisplacement(scene.arms[j], a.state.arms[j], b.state.arms[j]) : 0.0);
+        if (!(geometry_->armsSeparation(i, a.arms[i], j, a.arms[j]) > reach)) return false;
+      }
+    }
+    return true;
+  };
   std::vector<Posed> scratch(41);
   const std::function<bool(double, const Posed&, double, const Posed&, int)> bisect =
       [&](double ta, const Posed& a, double tb, const Posed& b, int depth) {
         if (depth > 40 || largestDisplacement(scene, a.state, a.arms, b.state, b.arms) <= step_)
           return true;
+        if (armsApartThroughout(a, b)) return true;
         const double tm = 0.5 * (ta + tb);
         Posed& mid = scratch[depth];
         pose(tm, mid);

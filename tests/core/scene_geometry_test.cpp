@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "mamp/core/arm_kinematics.h"
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/scene_loader.h"
 
@@ -61,6 +64,47 @@ TEST(SceneGeometry, ArmLinksKeepTheClearanceFromEachOther) {
   EXPECT_TRUE(spaced.armsCollide(1, up, 0, down));
   EXPECT_TRUE(SceneGeometry(scene, 0.03).armsCollide(0, down, 1, up));  // 2 x 0.03 > 0.05
   EXPECT_FALSE(SceneGeometry(scene, 0.02).armsCollide(0, down, 1, up));
+}
+
+// The parallelizer skips a span when the arms are farther apart at its start than both can move
+// along it (maxLinkDisplacement): then no configuration on the way may collide. Checked on random
+// joint-space segments of two arms that share a workspace, densely sampled.
+TEST(SceneGeometry, ArmsFartherApartThanTheyCanMoveStayClearAlongTheirSegments) {
+  Scene shared = clearanceScene();
+  shared.arms[1].base = Vec2(2.5, 6.5);  // within reach of A, so that they often meet
+  const SceneGeometry geometry(shared, 0.05);
+  const Scene& scene = geometry.scene();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  const auto randomConfig = [&] { return ArmConfig{angle(rng), angle(rng), angle(rng)}; };
+  int skipped = 0, colliding = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const ArmConfig a0 = randomConfig(), b0 = randomConfig();
+    // Short and long moves, and one arm standing still in a quarter of the trials.
+    const double span = trial % 2 ? 0.3 : 1.5;
+    ArmConfig a1 = a0, b1 = b0;
+    for (int j = 0; j < 2; ++j) {
+      a1[j] += span * angle(rng) / kPi;
+      if (trial % 4) b1[j] += span * angle(rng) / kPi;
+    }
+    const double separation = geometry.armsSeparation(0, forwardKinematics(scene.arms[0], a0), 1,
+                                                      forwardKinematics(scene.arms[1], b0));
+    // armsCollide is the separation at most 0.
+    EXPECT_EQ(geometry.armsCollide(0, a0, 1, b0), separation <= 0.0) << separation;
+    colliding += separation <= 0.0;
+    const double reach =
+        maxLinkDisplacement(scene.arms[0], a0, a1) + maxLinkDisplacement(scene.arms[1], b0, b1);
+    if (!(separation > reach)) continue;
+    ++skipped;
+    for (int k = 1; k <= 200; ++k) {
+      const double t = k / 200.0;
+      ASSERT_FALSE(geometry.armsCollide(0, interpolate(a0, a1, t), 1, interpolate(b0, b1, t)))
+          << "trial " << trial << " t " << t << " separation " << separation << " reach " << reach;
+    }
+  }
+  // Both kinds of case were met.
+  EXPECT_GT(skipped, 100);
+  EXPECT_GT(colliding, 100);
 }
 
 TEST(SceneGeometry, DefaultClearanceIsHalfTheDefaultCollisionStep) {

@@ -46,4 +46,8 @@ bool shapesCollide(const CollisionShape& a, const Pose2& poseA, const CollisionS
 /// True when the two capsules overlap or touch.
 bool capsulesCollide(const Capsule& a, const Capsule& b);
 
+/// The distance between the capsules' surfaces: the centre segments' distance less the radii
+/// (0 or less when they overlap or touch).
+double capsuleSeparation(const Capsule& a, const Capsule& b);
+
 }  // namespace mamp

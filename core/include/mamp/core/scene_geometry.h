@@ -57,6 +57,9 @@ class SceneGeometry {
   bool armsCollide(int a, const ArmConfig& qa, int b, const ArmConfig& qb) const;
   /// The same from the arms' forward kinematics, already computed.
   bool armsCollide(int a, const ArmPose& pa, int b, const ArmPose& pb) const;
+  /// How far apart the arms' links are beyond the 2c they keep (armsCollide is this <= 0);
+  /// infinity for arms that can never meet.
+  double armsSeparation(int a, const ArmPose& pa, int b, const ArmPose& pb) const;
   /// False when arms a and b stand too far apart for their links ever to meet.
   bool armsMayMeet(int a, int b) const;
   /// Index of the first other arm (configurations in `arms`, one per scene arm) that arm `a` at
