@@ -18,12 +18,19 @@ void SolveTimer::copyInnerProperties() {
 }
 
 ob::PlannerStatus SolveTimer::solve(const ob::PlannerTerminationCondition& ptc) {
-  lastSolveSeconds_ = 0.0;
   const auto start = std::chrono::steady_clock::now();
-  const ob::PlannerStatus status = inner_->solve(ptc);
-  lastSolveSeconds_ =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return status;
+  const auto stop = [&] {
+    lastSolveSeconds_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  try {
+    const ob::PlannerStatus status = inner_->solve(ptc);
+    stop();
+    return status;
+  } catch (...) {
+    stop();  // OMPL records a run that threw a runtime_error: with the time it took, not 0
+    throw;
+  }
 }
 
 void SolveTimer::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {

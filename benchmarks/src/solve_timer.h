@@ -17,6 +17,7 @@ class SolveTimer : public ompl::base::Planner {
  public:
   explicit SolveTimer(ompl::base::PlannerPtr inner);
 
+  using ompl::base::Planner::solve;  // the overloads taking a time, which call this one
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
   void clear() override;

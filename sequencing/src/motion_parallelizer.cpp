@@ -397,9 +397,11 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
     }
   };
   // Conservative advancement: with no object moving, only arm pairs are checked, and along a
-  // span (one joint-space segment per arm: the spans never straddle a waypoint) no point of a
-  // link moves farther than maxLinkDisplacement. Arms farther apart at its start than both can
-  // move are clear at every sample the bisection would take in it.
+  // span (one joint-space segment per arm, as the spans do not straddle a waypoint, except one
+  // less than kTimeSlack away, which the margin covers) no point of a link moves farther than
+  // maxLinkDisplacement. Arms farther apart at its start than both can move are clear at every
+  // sample the bisection would take in it.
+  constexpr double kStraddleMargin = 1e-6;
   const auto armsApartThroughout = [&](const Posed& a, const Posed& b) {
     for (int o = 0; o < objectCount; ++o) {
       const Pose2 &pa = a.state.objects[o], &pb = b.state.objects[o];
@@ -411,6 +413,7 @@ bool MotionParallelizer::collisionFree(const Schedule& schedule, double from, do
         const bool jMoves = a.state.arms[j] != b.state.arms[j];
         if (!iMoves && !jMoves) continue;
         const double reach =
+            kStraddleMargin +
             (iMoves ? maxLinkDisplacement(scene.arms[i], a.state.arms[i], b.state.arms[i]) : 0.0) +
             (jMoves ? maxLinkDisplacement(scene.arms[j], a.state.arms[j], b.state.arms[j]) : 0.0);
         if (!(geometry_->armsSeparation(i, a.arms[i], j, a.arms[j]) > reach)) return false;

@@ -168,9 +168,10 @@ TEST(BenchCommand, WritesLogsADatabaseAndAReport) {
       ASSERT_EQ(p["runs"].size(), 2u);
       for (const auto& r : p["runs"]) {
         EXPECT_TRUE(r["solved"].get<bool>()) << q["label"] << " " << p["label"];
-        // The time is the solve itself: positive, and inside OMPL's window around it.
+        // The time is the solve itself: positive, and inside OMPL's window around it (OMPL
+        // reads the system clock, SolveTimer the steady one: a millisecond of slack).
         EXPECT_GT(r["seconds"].get<double>(), 0.0);
-        EXPECT_LE(r["seconds"].get<double>(), r["ompl_seconds"].get<double>());
+        EXPECT_LE(r["seconds"].get<double>(), r["ompl_seconds"].get<double>() + 1e-3);
       }
     }
   }
