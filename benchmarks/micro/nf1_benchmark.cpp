@@ -15,6 +15,7 @@
 
 #include "koga_scene.h"
 #include "mamp/core/arm_space.h"
+#include "mamp/core/object_space.h"
 #include "mamp/core/occupancy_bitmap.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/core/rigid_body_workspace.h"
@@ -96,6 +97,26 @@ void BM_Nf1Field(benchmark::State& state) {
   state.counters["reached_fraction"] = static_cast<double>(reached) / cellCount(bitmap);
 }
 BENCHMARK(BM_Nf1Field)->ArgName("cells")->Arg(64)->Arg(128)->Arg(256)->Arg(512);
+
+// The whole workspace potential of one object query, as PotentialField builds it per solve: the
+// bitmap, the centre field's grown bitmap, and the three wavefronts from OBJ_2's goal.
+void BM_WorkspacePotential(benchmark::State& state) {
+  const auto& workspace = obj2Workspace();
+  const unsigned cells = static_cast<unsigned>(state.range(0));
+  const auto si = makeObjectSpaceInformation(koga(), koga()->scene().objectIndex("OBJ_2"), {}, {});
+  ob::ScopedState<> goal(si);
+  setPose(goal.get(), *koga()->scene().objects[koga()->scene().objectIndex("OBJ_2")].goal);
+  const StateGrid grid(si->getStateSpace(), GridResolution{});
+  CellValidity validity(grid, *si, goal.get());
+  const auto never = ob::plannerNonTerminatingCondition();
+  for (auto _ : state) {
+    WorkspaceNf1Potential potential(workspace, cells, Arbitration::Sum, 0.1, true);
+    bool done = potential.prepare(grid, si, validity, goal.get(), never);
+    benchmark::DoNotOptimize(done);
+  }
+  state.counters["cells"] = static_cast<double>(cells) * cells;
+}
+BENCHMARK(BM_WorkspacePotential)->ArgName("cells")->Arg(64)->Arg(128)->Arg(256);
 
 // GridNf1Potential's every distance (prepare, then completeWave) on ARM_1's joint grid (ARM_2 at
 // rest) towards the transit goal of tests/planners/potential_field_test.cpp: the worst case of

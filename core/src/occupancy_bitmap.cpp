@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mamp/core/convex_decomposition.h"
 
@@ -78,35 +79,69 @@ void OccupancyBitmap::rasterizeConvex(const Polygon& convex) {
   }
 }
 
+void OccupancyBitmap::blockCentresBetween(int j, double xLow, double xHigh) {
+  // Centres at x0 + (i + 0.5) w in [xLow, xHigh].
+  const double low = std::ceil((xLow - area_.min.x()) / cellWidth_ - 0.5);
+  const double high = std::floor((xHigh - area_.min.x()) / cellWidth_ - 0.5);
+  const int i0 = static_cast<int>(std::max(low, 0.0));
+  const int i1 = static_cast<int>(std::min(high, static_cast<double>(width_ - 1)));
+  for (int i = i0; i <= i1; ++i) block(i, j);
+}
+
 void OccupancyBitmap::blockNear(const Polygon& polygon, double radius) {
-  const Aabb2 box = boundingBox(polygon);
-  const auto column = [&](double x) {
-    return static_cast<int>(std::floor((x - area_.min.x()) / cellWidth_));
-  };
-  const auto row = [&](double y) {
-    return static_cast<int>(std::floor((y - area_.min.y()) / cellHeight_));
-  };
-  const int i0 = std::max(0, column(box.min.x() - radius));
-  const int i1 = std::min(width_ - 1, column(box.max.x() + radius));
-  const int j0 = std::max(0, row(box.min.y() - radius));
-  const int j1 = std::min(height_ - 1, row(box.max.y() + radius));
-  for (int j = j0; j <= j1; ++j)
-    for (int i = i0; i <= i1; ++i) {
-      if (blocked(i, j)) continue;
-      const Vec2 centre = cellCenter(i, j);
-      if (containsPoint(polygon, centre) || boundaryDistance(polygon, centre) <= radius)
-        block(i, j);
+  for (const auto& piece : convexDecomposition(polygon)) blockNearConvex(piece, radius);
+}
+
+void OccupancyBitmap::blockNearConvex(const Polygon& convex, double radius) {
+  // The centres within `radius` of a convex piece form a convex region, the piece grown by a
+  // disk, so each row's centres are one interval. Its ends lie on the region's boundary: on an
+  // edge moved out by `radius` or on a vertex's circle, both inside the region, so the interval
+  // is the span of where the row's line meets them.
+  const double r = std::max(radius, 0.0);
+  const Polygon piece = counterClockwise(convex);
+  const auto& v = piece.vertices;
+  const Aabb2 box = boundingBox(piece);
+  const double lowest = (box.min.y() - r - area_.min.y()) / cellHeight_ - 0.5;
+  const double highest = (box.max.y() + r - area_.min.y()) / cellHeight_ - 0.5;
+  const int j0 = static_cast<int>(std::max(std::ceil(lowest), 0.0));
+  const int j1 = static_cast<int>(std::min(std::floor(highest), static_cast<double>(height_ - 1)));
+  for (int j = j0; j <= j1; ++j) {
+    const double y = area_.min.y() + (j + 0.5) * cellHeight_;
+    double xLow = std::numeric_limits<double>::infinity(), xHigh = -xLow;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const Vec2& p = v[k];
+      const double dy = y - p.y();
+      if (std::abs(dy) <= r) {
+        const double dx = std::sqrt(std::max(r * r - dy * dy, 0.0));
+        xLow = std::min(xLow, p.x() - dx);
+        xHigh = std::max(xHigh, p.x() + dx);
+      }
+      const Vec2& q = v[(k + 1) % v.size()];
+      const Vec2 edge = q - p;
+      const double length = edge.norm();
+      if (length <= 0.0 || edge.y() == 0.0) continue;  // its moved ends lie on the circles
+      const Vec2 out = Vec2(edge.y(), -edge.x()) * (r / length);  // outward: counter-clockwise
+      const Vec2 a = p + out, b = q + out;
+      if ((y - a.y()) * (y - b.y()) > 0.0) continue;
+      const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+      xLow = std::min(xLow, x);
+      xHigh = std::max(xHigh, x);
     }
+    if (xLow <= xHigh) blockCentresBetween(j, xLow, xHigh);
+  }
 }
 
 void OccupancyBitmap::blockNearBorder(double radius) {
-  for (int j = 0; j < height_; ++j)
-    for (int i = 0; i < width_; ++i) {
-      const Vec2 c = cellCenter(i, j);
-      const double inside = std::min({c.x() - area_.min.x(), area_.max.x() - c.x(),
-                                      c.y() - area_.min.y(), area_.max.y() - c.y()});
-      if (inside <= radius) block(i, j);
+  // The columns near the left and right sides are the same in every row.
+  for (int j = 0; j < height_; ++j) {
+    const double y = area_.min.y() + (j + 0.5) * cellHeight_;
+    if (std::min(y - area_.min.y(), area_.max.y() - y) <= radius) {
+      blockCentresBetween(j, area_.min.x(), area_.max.x());
+      continue;
     }
+    blockCentresBetween(j, area_.min.x(), area_.min.x() + radius);
+    blockCentresBetween(j, area_.max.x() - radius, area_.max.x());
+  }
 }
 
 }  // namespace mamp

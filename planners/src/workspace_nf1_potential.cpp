@@ -50,11 +50,10 @@ OccupancyBitmap workspaceBitmap(const RigidBodyWorkspace& workspace, unsigned bi
   return bitmap;
 }
 
-/// The bitmap of `workspace` with every obstacle and the border grown by `radius` (cells by
-/// their centres), on top of the cells the obstacles touch.
-OccupancyBitmap grownBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells,
+/// `bitmap` (the workspace's) with every obstacle and the border grown by `radius` (cells by their
+/// centres), on top of the cells the obstacles touch.
+OccupancyBitmap grownBitmap(OccupancyBitmap bitmap, const RigidBodyWorkspace& workspace,
                             double radius) {
-  OccupancyBitmap bitmap = workspaceBitmap(workspace, bitmapCells);
   if (radius <= 0.0) return bitmap;
   for (const auto& obstacle : workspace.staticObstacles) bitmap.blockNear(obstacle, radius);
   bitmap.blockNearBorder(radius);
@@ -108,7 +107,7 @@ WorkspaceNf1Potential::WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsig
       workspace_.checkedBody.size() >= 3 ? workspace_.checkedBody : workspace_.body;
   const double inner = containsPoint(checked, centre) ? boundaryDistance(checked, centre) : 0.0;
   controlPoints_.push_back(centre);
-  grownBitmap_ = grownBitmap(workspace_, bitmapCells, inner - halfDiagonal);
+  grownBitmap_ = grownBitmap(bitmap_, workspace_, inner - halfDiagonal);
 }
 
 bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformationPtr&, CellValidity&,

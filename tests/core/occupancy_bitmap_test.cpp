@@ -211,5 +211,42 @@ TEST(OccupancyBitmapTest, RandomPolygonsAreRasterisedConservatively) {
   }
 }
 
+// blockNear blocks a cell exactly when its centre lies in the polygon or within the radius of it,
+// by Boost.Geometry's point-polygon distance; centres within 1e-9 of the radius may go either way.
+// blockNearBorder, likewise, against the distance to the area's sides.
+TEST(OccupancyBitmapTest, CentresNearPolygonsAndTheBorderAreBlockedAndNoOthers) {
+  std::mt19937 rng(777);
+  const Aabb2 area{{-3.0, 2.0}, {17.0, 16.0}};
+  for (int k = 0; k < test::budgeted(80, 16); ++k) {
+    OccupancyBitmap map(area, 29 + k % 7, 31 + k % 5);
+    const bool convex = k % 2 == 0;
+    Polygon polygon;
+    do {
+      polygon = randomPolygon(rng, convex, Vec2(uniform(rng, -4.0, 18.0), uniform(rng, 1.0, 17.0)),
+                              uniform(rng, 0.05, 4.0));
+    } while (exact::polygonDefect(polygon));
+    const double radius = k % 8 == 3 ? 0.0 : uniform(rng, 0.0, 2.5);
+    const double border = uniform(rng, -0.5, 2.0);
+    map.blockNear(polygon, radius);
+    map.blockNearBorder(border);
+    for (int j = 0; j < map.height(); ++j)
+      for (int i = 0; i < map.width(); ++i) {
+        const Vec2 c = map.cellCenter(i, j);
+        const Polygon point{{c, c, c}};
+        const double d =
+            exact::pointInPolygon(c, polygon) ? 0.0 : exact::polygonDistance(point, polygon);
+        const double toSide = std::min({c.x() - area.min.x(), area.max.x() - c.x(),
+                                        c.y() - area.min.y(), area.max.y() - c.y()});
+        const bool near = d <= radius + 1e-9 || toSide <= border + 1e-9;
+        const bool far = d > radius - 1e-9 && toSide > border - 1e-9;
+        if (near && far) continue;  // on a boundary: either answer
+        ASSERT_EQ(map.blocked(i, j), near)
+            << "case " << k << (convex ? " convex" : " non-convex") << ", cell " << i << ", " << j
+            << ": distance " << d << " radius " << radius << ", to the border " << toSide
+            << " border " << border;
+      }
+  }
+}
+
 }  // namespace
 }  // namespace mamp

@@ -39,6 +39,10 @@ class OccupancyBitmap {
   void blockNearBorder(double radius);
 
  private:
+  void blockNearConvex(const Polygon& convex, double radius);
+  /// Blocks the cells of row `j` whose centres' x lies in [xLow, xHigh].
+  void blockCentresBetween(int j, double xLow, double xHigh);
+
   Aabb2 area_;
   int width_;
   int height_;
