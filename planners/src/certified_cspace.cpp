@@ -180,9 +180,11 @@ std::vector<std::uint64_t> CertifiedCSpace::passableRows() const {
 }
 
 CertifiedCSpace::SliceIndex& CertifiedCSpace::sliceFor(const CellKey& key) {
-  const auto id = std::make_pair(key.level(), key.t());
-  auto found = slices_.find(id);
-  if (found != slices_.end()) return *found->second;
+  if (slices_.size() <= key.level()) slices_.resize(key.level() + 1);
+  auto& level = slices_[key.level()];
+  if (level.empty()) level.resize(grid_.cellsAt(grid_.cellsTheta, key.level()));
+  std::unique_ptr<SliceIndex>& slot = level[key.t()];
+  if (slot) return *slot;
   const auto begin = Clock::now();
   const CellShape shape = grid_.shape(key);
   auto slicer = slicers_.find(key.level());
@@ -197,7 +199,8 @@ CertifiedCSpace::SliceIndex& CertifiedCSpace::sliceFor(const CellKey& key) {
                                             0.5 * (shape.thetaLow + shape.thetaHigh),
                                             workspaceSlice(bodyPieces_, workspace_, shape));
   stats_.seconds += secondsSince(begin);
-  return *slices_.emplace(id, std::move(index)).first->second;
+  slot = std::move(index);
+  return *slot;
 }
 
 CellClass CertifiedCSpace::classifyAlone(const CellKey& key) {

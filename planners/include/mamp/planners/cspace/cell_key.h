@@ -65,13 +65,15 @@ struct Se2CellGrid {
   }
   std::uint32_t cellsAt(std::uint32_t cells, unsigned level) const { return cells << level; }
 
+  /// 2^-level, exactly (a power of two), without ldexp's call: centres are worked out per push.
+  static double levelScale(unsigned level) { return 1.0 / static_cast<double>(1u << level); }
   Pose2 centre(const CellKey& key) const {
-    const double scale = std::ldexp(1.0, -static_cast<int>(key.level()));
+    const double scale = levelScale(key.level());
     return {x0 + (key.x() + 0.5) * cellX * scale, y0 + (key.y() + 0.5) * cellY * scale,
             -kPi + (key.t() + 0.5) * cellTheta * scale};
   }
   CellShape shape(const CellKey& key) const {
-    const double scale = std::ldexp(1.0, -static_cast<int>(key.level()));
+    const double scale = levelScale(key.level());
     const double low = -kPi + key.t() * cellTheta * scale;
     return {0.5 * cellX * scale, 0.5 * cellY * scale, low, low + cellTheta * scale};
   }

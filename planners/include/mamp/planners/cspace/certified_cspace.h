@@ -89,7 +89,8 @@ class CertifiedCSpace {
   bool rasterised_ = false;
   std::vector<std::uint64_t> full_, may_;
   std::map<unsigned, CObstacleSlicer> slicers_;  // per level
-  std::map<std::pair<unsigned, std::uint32_t>, std::unique_ptr<SliceIndex>> slices_;
+  // [level][theta index]: looked up for every cell classified, so by index rather than by map.
+  std::vector<std::vector<std::unique_ptr<SliceIndex>>> slices_;
   Stats stats_;
 };
 
