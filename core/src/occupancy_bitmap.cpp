@@ -8,6 +8,22 @@
 
 namespace mamp {
 
+namespace {
+
+/// The cells [first, last] of a row or column of `cells` from fractional indices, clamped as
+/// doubles (a polygon far outside the area gives indices no int holds); empty when first > last.
+struct CellRange {
+  int first = 0, last = -1;
+};
+CellRange clampedRange(double first, double last, int cells) {
+  first = std::max(first, 0.0);
+  last = std::min(last, cells - 1.0);
+  if (!(first <= last)) return {};
+  return {static_cast<int>(first), static_cast<int>(last)};
+}
+
+}  // namespace
+
 OccupancyBitmap::OccupancyBitmap(const Aabb2& area, int cellsX, int cellsY)
     : area_(area),
       width_(cellsX),
@@ -41,12 +57,11 @@ void OccupancyBitmap::rasterize(const Polygon& polygon) {
 
 void OccupancyBitmap::rasterizeConvex(const Polygon& convex) {
   const Aabb2 box = boundingBox(convex);
-  const int rowLow =
-      std::max(0, static_cast<int>(std::floor((box.min.y() - area_.min.y()) / cellHeight_)));
-  const int rowHigh = std::min(
-      height_ - 1, static_cast<int>(std::floor((box.max.y() - area_.min.y()) / cellHeight_)));
+  const CellRange rows =
+      clampedRange(std::floor((box.min.y() - area_.min.y()) / cellHeight_),
+                   std::floor((box.max.y() - area_.min.y()) / cellHeight_), height_);
   const auto& v = convex.vertices;
-  for (int j = rowLow; j <= rowHigh; ++j) {
+  for (int j = rows.first; j <= rows.last; ++j) {
     // The convex polygon cut by this row's band is convex: its x-extent is spanned by the
     // edges clipped to the band.
     const double y0 = area_.min.y() + j * cellHeight_;
@@ -71,21 +86,18 @@ void OccupancyBitmap::rasterizeConvex(const Polygon& convex) {
       }
     }
     if (xMin > xMax) continue;
-    const int colLow =
-        std::max(0, static_cast<int>(std::floor((xMin - area_.min.x()) / cellWidth_)));
-    const int colHigh =
-        std::min(width_ - 1, static_cast<int>(std::floor((xMax - area_.min.x()) / cellWidth_)));
-    for (int i = colLow; i <= colHigh; ++i) block(i, j);
+    const CellRange columns = clampedRange(std::floor((xMin - area_.min.x()) / cellWidth_),
+                                           std::floor((xMax - area_.min.x()) / cellWidth_), width_);
+    for (int i = columns.first; i <= columns.last; ++i) block(i, j);
   }
 }
 
 void OccupancyBitmap::blockCentresBetween(int j, double xLow, double xHigh) {
   // Centres at x0 + (i + 0.5) w in [xLow, xHigh].
-  const double low = std::ceil((xLow - area_.min.x()) / cellWidth_ - 0.5);
-  const double high = std::floor((xHigh - area_.min.x()) / cellWidth_ - 0.5);
-  const int i0 = static_cast<int>(std::max(low, 0.0));
-  const int i1 = static_cast<int>(std::min(high, static_cast<double>(width_ - 1)));
-  for (int i = i0; i <= i1; ++i) block(i, j);
+  const CellRange columns =
+      clampedRange(std::ceil((xLow - area_.min.x()) / cellWidth_ - 0.5),
+                   std::floor((xHigh - area_.min.x()) / cellWidth_ - 0.5), width_);
+  for (int i = columns.first; i <= columns.last; ++i) block(i, j);
 }
 
 void OccupancyBitmap::blockNear(const Polygon& polygon, double radius) {
@@ -103,9 +115,8 @@ void OccupancyBitmap::blockNearConvex(const Polygon& convex, double radius) {
   const Aabb2 box = boundingBox(piece);
   const double lowest = (box.min.y() - r - area_.min.y()) / cellHeight_ - 0.5;
   const double highest = (box.max.y() + r - area_.min.y()) / cellHeight_ - 0.5;
-  const int j0 = static_cast<int>(std::max(std::ceil(lowest), 0.0));
-  const int j1 = static_cast<int>(std::min(std::floor(highest), static_cast<double>(height_ - 1)));
-  for (int j = j0; j <= j1; ++j) {
+  const CellRange rows = clampedRange(std::ceil(lowest), std::floor(highest), height_);
+  for (int j = rows.first; j <= rows.last; ++j) {
     const double y = area_.min.y() + (j + 0.5) * cellHeight_;
     double xLow = std::numeric_limits<double>::infinity(), xHigh = -xLow;
     for (std::size_t k = 0; k < v.size(); ++k) {

@@ -248,5 +248,24 @@ TEST(OccupancyBitmapTest, CentresNearPolygonsAndTheBorderAreBlockedAndNoOthers) 
   }
 }
 
+// Polygons far outside the area (a scene may place one anywhere) block nothing, at once: no cell
+// index past what an int holds, no scan of rows that do not exist.
+TEST(OccupancyBitmapTest, PolygonsFarOutsideTheAreaBlockNothing) {
+  OccupancyBitmap map({{0.0, 0.0}, {10.0, 10.0}}, 128, 128);
+  auto square = [](double x, double y) {
+    return Polygon{{{x, y}, {x + 1.0, y}, {x + 1.0, y + 1.0}, {x, y + 1.0}}};
+  };
+  for (const Polygon& far : {square(1e9, 5.0), square(-1e9, 5.0), square(5.0, 1e9),
+                             square(5.0, -1e9), square(3e8, 3e8)}) {
+    map.blockNear(far, 0.5);
+    map.rasterize(far);
+  }
+  map.blockNearBorder(-std::numeric_limits<double>::infinity());
+  map.blockNearBorder(-1e9);
+  EXPECT_EQ(map.blockedCount(), 0u);
+  map.blockNearBorder(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(map.blockedCount(), 128u * 128u);
+}
+
 }  // namespace
 }  // namespace mamp
