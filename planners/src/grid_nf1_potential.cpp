@@ -1,5 +1,6 @@
 #include "mamp/planners/grid_nf1_potential.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "mamp/core/timing.h"
@@ -26,17 +27,26 @@ void GridNf1Potential::start(std::size_t target) const {
   started_ = true;
   target_ = target;
   g_.assign(grid_->cellCount(), kUnreached);
-  closed_.assign(grid_->cellCount(), false);
-  open_ = {};
+  closed_.assign(grid_->cellCount(), 0);
+  for (auto& bucket : buckets_) bucket.clear();
+  lowestBucket_ = 0;
   closedCount_ = 0;
   sinceCheck_ = 0;
   // The goal cell is seeded even when its centre is invalid: the exact goal state is valid.
   g_[goalCell_] = 0;
-  open_.push({grid_->stepsBetween(goalCell_, target_), 0, goalCell_});
+  push(grid_->stepsBetween(goalCell_, target_), 0, goalCell_);
+}
+
+void GridNf1Potential::push(std::uint32_t f, std::uint32_t g, std::size_t cell) const {
+  if (f >= buckets_.size()) buckets_.resize(f + 1u);
+  buckets_[f].push_back({g, cell});
+  lowestBucket_ = std::min<std::size_t>(lowestBucket_, f);  // only for a heuristic not consistent
 }
 
 bool GridNf1Potential::closeNext() const {
-  while (!open_.empty() && !stopped_) {
+  while (!stopped_) {
+    while (lowestBucket_ < buckets_.size() && buckets_[lowestBucket_].empty()) ++lowestBucket_;
+    if (lowestBucket_ == buckets_.size()) return false;
     if (++sinceCheck_ == 4096) {
       sinceCheck_ = 0;
       if ((*ptc_)()) {
@@ -44,17 +54,17 @@ bool GridNf1Potential::closeNext() const {
         return false;
       }
     }
-    const Open top = open_.top();
-    open_.pop();
+    const Open top = buckets_[lowestBucket_].back();
+    buckets_[lowestBucket_].pop_back();
     if (closed_[top.cell] || top.g != g_[top.cell]) continue;  // a stale entry
-    closed_[top.cell] = true;
+    closed_[top.cell] = 1;
     ++closedCount_;
     const std::uint32_t g = top.g + 1;
     for (unsigned d = 0; d < grid_->directionCount(); ++d) {
       const std::size_t n = grid_->neighbour(top.cell, d);
       if (n == StateGrid::kNoCell || closed_[n] || g >= g_[n] || !validity_->valid(n)) continue;
       g_[n] = g;
-      open_.push({g + grid_->stepsBetween(n, target_), g, n});
+      push(g + grid_->stepsBetween(n, target_), g, n);
     }
     return true;
   }

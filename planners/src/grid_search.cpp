@@ -30,13 +30,18 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
   struct Scratch {
     const ob::SpaceInformationPtr& si;
     ob::State *current, *next;
-    Scratch(const ob::SpaceInformationPtr& s, const ob::State* start)
-        : si(s), current(s->cloneState(start)), next(s->cloneState(start)) {}
+    std::vector<double*> currentValues, nextValues;
+    Scratch(const ob::SpaceInformationPtr& s, const StateGrid& grid, const ob::State* start)
+        : si(s),
+          current(s->cloneState(start)),
+          next(s->cloneState(start)),
+          currentValues(grid.valueAddresses(current)),
+          nextValues(grid.valueAddresses(next)) {}
     ~Scratch() {
       si->freeState(current);
       si->freeState(next);
     }
-  } scratch(si_, start);
+  } scratch(si_, grid_, start);
 
   parentDirection_.assign(grid_.cellCount(), 0);
   const std::size_t goalCell = grid_.cellOf(goal);
@@ -66,10 +71,10 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
           grid_.neighbour(cell, StateGrid::opposite(static_cast<unsigned>(entry.direction - 1u)));
       const ob::State* from = start;
       if (parent != startCell_) {
-        grid_.cellCenter(parent, scratch.current);
+        grid_.cellCenter(parent, scratch.currentValues);
         from = scratch.current;
       }
-      grid_.cellCenter(cell, scratch.next);
+      grid_.cellCenter(cell, scratch.nextValues);
       if (!motionFree(from, scratch.next,
                       memo_ ? &memo_->into(cell, entry.direction - 1u) : nullptr))
         continue;
@@ -80,7 +85,7 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
     ++expanded_;
     const ob::State* current = start;
     if (cell != startCell_) {
-      grid_.cellCenter(cell, scratch.current);
+      grid_.cellCenter(cell, scratch.currentValues);
       current = scratch.current;
     }
     if (grid_.adjacentOrSame(cell, goalCell)) {
@@ -96,7 +101,7 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
     for (unsigned d = 0; d < grid_.directionCount(); ++d) {
       const std::size_t n = grid_.neighbour(cell, d);
       if (n == StateGrid::kNoCell || parentDirection_[n] != 0 || !validity_.valid(n)) continue;
-      grid_.cellCenter(n, scratch.next);
+      grid_.cellCenter(n, scratch.nextValues);
       double u = potential_.value(n, scratch.next);
       // A potential may rule out a cell next to the goal cell (a wavefront only steps along one
       // axis), yet the straight connection to the goal from it may be free: keep such cells.

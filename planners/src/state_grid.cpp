@@ -87,6 +87,14 @@ void StateGrid::cellCenter(std::size_t cell, ob::State* state) const {
         axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
 }
 
+std::vector<double*> StateGrid::valueAddresses(ob::State* state) const {
+  const std::vector<ob::StateSpace::ValueLocation>& locations = space_->getValueLocations();
+  std::vector<double*> addresses;
+  for (const GridAxis& axis : axes_)
+    addresses.push_back(space_->getValueAddressAtLocation(state, locations[axis.value]));
+  return addresses;
+}
+
 std::size_t StateGrid::neighbour(std::size_t cell, unsigned direction) const {
   const unsigned axis = direction / 2;
   const unsigned c = coordinate(cell, axis);

@@ -19,7 +19,11 @@ class CellValidity {
   /// `reference` gives the values the grid leaves out (a state of the query, e.g. its start).
   CellValidity(const StateGrid& grid, const ompl::base::SpaceInformation& si,
                const ompl::base::State* reference)
-      : grid_(grid), si_(si), known_(grid.cellCount(), kUnknown), probe_(si.cloneState(reference)) {
+      : grid_(grid),
+        si_(si),
+        known_(grid.cellCount(), kUnknown),
+        probe_(si.cloneState(reference)),
+        probeValues_(grid.valueAddresses(probe_)) {
     if (const auto* ignoring =
             dynamic_cast<const IgnoredValues*>(si.getStateValidityChecker().get())) {
       const std::vector<bool> ignored = ignoring->ignoredValues();
@@ -35,7 +39,7 @@ class CellValidity {
     for (unsigned axis : ignoredAxes_) cell = grid_.withCoordinate(cell, axis, 0);
     std::uint8_t& k = known_[cell];
     if (k == kUnknown) {
-      grid_.cellCenter(cell, probe_);
+      grid_.cellCenter(cell, probeValues_);
       k = si_.isValid(probe_) ? kValid : kInvalid;
       ++checks_;
     }
@@ -49,6 +53,7 @@ class CellValidity {
   const ompl::base::SpaceInformation& si_;
   std::vector<std::uint8_t> known_;
   ompl::base::State* probe_;
+  std::vector<double*> probeValues_;
   std::vector<unsigned> ignoredAxes_;
   std::uint64_t checks_ = 0;
 };

@@ -13,7 +13,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <queue>
 #include <vector>
 
 #include "mamp/planners/grid_potential.h"
@@ -38,12 +37,12 @@ class GridNf1Potential : public GridPotential {
  private:
   static constexpr std::uint32_t kUnreached = 0xffffffffu;
   struct Open {
-    std::uint32_t f, g;
+    std::uint32_t g;
     std::size_t cell;
-    bool operator>(const Open& o) const { return f != o.f ? f > o.f : g < o.g; }
   };
   /// Aims the reverse search at `target` (its heuristic's cell) and seeds it at the goal.
   void start(std::size_t target) const;
+  void push(std::uint32_t f, std::uint32_t g, std::size_t cell) const;
   /// Closes one more cell. False when nothing is left open or the condition fired.
   bool closeNext() const;
 
@@ -61,8 +60,14 @@ class GridNf1Potential : public GridPotential {
   mutable bool stopped_ = false;
   mutable std::size_t target_ = 0;
   mutable std::vector<std::uint32_t> g_;  // best known steps from the goal
-  mutable std::vector<bool> closed_;
-  mutable std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open_;
+  mutable std::vector<std::uint8_t> closed_;
+  // Open cells by f = g + heuristic. The heuristic is consistent, so f never falls along the
+  // reverse search: the lowest bucket only moves up, and a bucket costs a push and a pop where a
+  // heap costs a climb through its levels. Within a bucket the last pushed goes first, which
+  // leans towards deeper cells as the heap's tie-break on larger g did; the distances are final
+  // when closed in any order.
+  mutable std::vector<std::vector<Open>> buckets_;
+  mutable std::size_t lowestBucket_ = 0;
   mutable std::size_t closedCount_ = 0;
   mutable std::size_t sinceCheck_ = 0;
   mutable double workSeconds_ = 0.0;

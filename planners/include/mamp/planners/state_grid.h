@@ -50,6 +50,14 @@ class StateGrid {
   std::size_t cellOf(const ompl::base::State* state) const;
   /// Writes the centre of `cell` into `state` (values left out keep what `state` holds).
   void cellCenter(std::size_t cell, ompl::base::State* state) const;
+  /// Where `state` keeps each axis's value, for a state written again and again: cellCenter()
+  /// through them skips the walk down the compound space per value.
+  std::vector<double*> valueAddresses(ompl::base::State* state) const;
+  void cellCenter(std::size_t cell, const std::vector<double*>& addresses) const {
+    for (std::size_t k = 0; k < axes_.size(); ++k)
+      *addresses[k] =
+          axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
+  }
   /// The cell one step along `direction`, or kNoCell past a non-wrapping edge.
   std::size_t neighbour(std::size_t cell, unsigned direction) const;
   static unsigned opposite(unsigned direction) { return direction ^ 1u; }
