@@ -33,14 +33,13 @@ OccupancyBitmap::OccupancyBitmap(const Aabb2& area, int cellsX, int cellsY)
       cells_(static_cast<std::size_t>(cellsX) * static_cast<std::size_t>(cellsY), 0) {}
 
 std::optional<int> OccupancyBitmap::cellIndexOf(const Vec2& point) const {
-  const int i = static_cast<int>(std::floor((point.x() - area_.min.x()) / cellWidth_));
-  const int j = static_cast<int>(std::floor((point.y() - area_.min.y()) / cellHeight_));
-  if (i < 0 || j < 0 || i >= width_ || j >= height_) {
-    // Points exactly on the far edge belong to the last cell.
-    if (!area_.contains(point)) return std::nullopt;
-    return index(std::min(i, width_ - 1), std::min(j, height_ - 1));
-  }
-  return index(i, j);
+  // Tested as doubles: a point far outside (or NaN) has no int cell index.
+  if (!area_.contains(point)) return std::nullopt;
+  // Points exactly on the far edge belong to the last cell.
+  const double i = std::floor((point.x() - area_.min.x()) / cellWidth_);
+  const double j = std::floor((point.y() - area_.min.y()) / cellHeight_);
+  return index(static_cast<int>(std::clamp(i, 0.0, width_ - 1.0)),
+               static_cast<int>(std::clamp(j, 0.0, height_ - 1.0)));
 }
 
 Vec2 OccupancyBitmap::cellCenter(int i, int j) const {
@@ -117,7 +116,7 @@ void OccupancyBitmap::blockNearConvex(const Polygon& convex, double radius) {
   const double highest = (box.max.y() + r - area_.min.y()) / cellHeight_ - 0.5;
   const CellRange rows = clampedRange(std::ceil(lowest), std::floor(highest), height_);
   for (int j = rows.first; j <= rows.last; ++j) {
-    const double y = area_.min.y() + (j + 0.5) * cellHeight_;
+    const double y = cellCenter(0, j).y();
     double xLow = std::numeric_limits<double>::infinity(), xHigh = -xLow;
     for (std::size_t k = 0; k < v.size(); ++k) {
       const Vec2& p = v[k];
@@ -145,7 +144,7 @@ void OccupancyBitmap::blockNearConvex(const Polygon& convex, double radius) {
 void OccupancyBitmap::blockNearBorder(double radius) {
   // The columns near the left and right sides are the same in every row.
   for (int j = 0; j < height_; ++j) {
-    const double y = area_.min.y() + (j + 0.5) * cellHeight_;
+    const double y = cellCenter(0, j).y();
     if (std::min(y - area_.min.y(), area_.max.y() - y) <= radius) {
       blockCentresBetween(j, area_.min.x(), area_.max.x());
       continue;

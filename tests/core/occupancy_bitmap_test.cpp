@@ -114,6 +114,10 @@ TEST(OccupancyBitmapTest, CellAddressing) {
   EXPECT_FALSE(map.cellIndexOf({8.0 + 1e-9, 3.0}).has_value());
   EXPECT_FALSE(map.cellIndexOf({0.0, 1.0 - 1e-9}).has_value());
   EXPECT_FALSE(map.cellIndexOf({-5.0, -5.0}).has_value());
+  // Far enough out that the cell index overflows an int, and not a number at all.
+  EXPECT_FALSE(map.cellIndexOf({1e12, 3.0}).has_value());
+  EXPECT_FALSE(map.cellIndexOf({3.0, -1e300}).has_value());
+  EXPECT_FALSE(map.cellIndexOf({std::nan(""), 3.0}).has_value());
 }
 
 TEST(OccupancyBitmapTest, BlockAndCount) {
