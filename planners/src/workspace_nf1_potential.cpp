@@ -38,26 +38,37 @@ Vec2 principalAxis(const Polygon& anyOrientation, const Vec2& center) {
   return {std::cos(angle), std::sin(angle)};
 }
 
-}  // namespace
+std::vector<Polygon> convexPiecesOf(const std::vector<Polygon>& obstacles) {
+  std::vector<Polygon> pieces;
+  for (const auto& obstacle : obstacles)
+    for (auto& piece : convexDecomposition(obstacle)) pieces.push_back(std::move(piece));
+  return pieces;
+}
 
-OccupancyBitmap workspaceBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells) {
-  const Aabb2& area = workspace.workspace;
+OccupancyBitmap bitmapOf(const Aabb2& area, const std::vector<Polygon>& convexObstacles,
+                         unsigned bitmapCells) {
   const double cell = std::max(area.width(), area.height()) / bitmapCells;
   const int cellsX = std::max(1, static_cast<int>(std::ceil(area.width() / cell - 1e-9)));
   const int cellsY = std::max(1, static_cast<int>(std::ceil(area.height() / cell - 1e-9)));
   OccupancyBitmap bitmap(area, cellsX, cellsY);
-  for (const auto& obstacle : workspace.staticObstacles) bitmap.rasterize(obstacle);
+  for (const auto& piece : convexObstacles) bitmap.rasterizeConvex(piece);
   return bitmap;
 }
 
 /// `bitmap` (the workspace's) with every obstacle and the border grown by `radius` (cells by their
 /// centres), on top of the cells the obstacles touch.
-OccupancyBitmap grownBitmap(OccupancyBitmap bitmap, const RigidBodyWorkspace& workspace,
+OccupancyBitmap grownBitmap(OccupancyBitmap bitmap, const std::vector<Polygon>& convexObstacles,
                             double radius) {
   if (radius <= 0.0) return bitmap;
-  for (const auto& obstacle : workspace.staticObstacles) bitmap.blockNear(obstacle, radius);
+  for (const auto& piece : convexObstacles) bitmap.blockNearConvex(piece, radius);
   bitmap.blockNearBorder(radius);
   return bitmap;
+}
+
+}  // namespace
+
+OccupancyBitmap workspaceBitmap(const RigidBodyWorkspace& workspace, unsigned bitmapCells) {
+  return bitmapOf(workspace.workspace, convexPiecesOf(workspace.staticObstacles), bitmapCells);
 }
 
 Vec2 WorkspaceNf1Potential::bodyCentre(const Polygon& body) {
@@ -95,7 +106,8 @@ WorkspaceNf1Potential::WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsig
                                              Arbitration arbitration, double epsilon,
                                              bool centreField)
     : workspace_(std::move(workspace)),
-      bitmap_(workspaceBitmap(workspace_, bitmapCells)),
+      obstaclePieces_(convexPiecesOf(workspace_.staticObstacles)),
+      bitmap_(bitmapOf(workspace_.workspace, obstaclePieces_, bitmapCells)),
       arbitration_(arbitration),
       epsilon_(epsilon),
       controlPoints_(chooseControlPoints(workspace_.body)) {
@@ -107,7 +119,7 @@ WorkspaceNf1Potential::WorkspaceNf1Potential(RigidBodyWorkspace workspace, unsig
       workspace_.checkedBody.size() >= 3 ? workspace_.checkedBody : workspace_.body;
   const double inner = containsPoint(checked, centre) ? boundaryDistance(checked, centre) : 0.0;
   controlPoints_.push_back(centre);
-  grownBitmap_ = grownBitmap(bitmap_, workspace_, inner - halfDiagonal);
+  grownBitmap_ = grownBitmap(bitmap_, obstaclePieces_, inner - halfDiagonal);
 }
 
 bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformationPtr&, CellValidity&,

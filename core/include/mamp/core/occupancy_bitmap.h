@@ -35,11 +35,12 @@ class OccupancyBitmap {
   void rasterizeConvex(const Polygon& convex);
   /// Blocks every cell whose centre lies in the polygon or within `radius` of it.
   void blockNear(const Polygon& polygon, double radius);
+  /// Same, for a polygon already known to be convex.
+  void blockNearConvex(const Polygon& convex, double radius);
   /// Blocks every cell whose centre lies within `radius` of the area's border.
   void blockNearBorder(double radius);
 
  private:
-  void blockNearConvex(const Polygon& convex, double radius);
   /// Blocks the cells of row `j` whose centres' x lies in [xLow, xHigh].
   void blockCentresBetween(int j, double xLow, double xHigh);
 

@@ -55,6 +55,7 @@ class WorkspaceNf1Potential : public GridPotential {
 
  private:
   RigidBodyWorkspace workspace_;
+  std::vector<Polygon> obstaclePieces_;  // the static obstacles' convex pieces, for both bitmaps
   OccupancyBitmap bitmap_;
   std::optional<OccupancyBitmap> grownBitmap_;  // the centre field's, when on
   Arbitration arbitration_;
