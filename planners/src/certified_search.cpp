@@ -282,6 +282,7 @@ std::optional<SearchAnswer> CertifiedSearch::tryProof(const ob::PlannerTerminati
 
 SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
   flags(startLeaf_) |= kReached | kChecked | kValid;
+  if (startLeaf_.level() == 0) reachedLevelZero_.push_back(startLeaf_);
   setParent(startLeaf_, startLeaf_, true);
   counts_.reached = 1;
   ++counts_.expanded;
@@ -328,6 +329,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
         continue;
       }
       flags(entry.cell) |= kReached;
+      if (entry.cell.level() == 0) reachedLevelZero_.push_back(entry.cell);
       setParent(entry.cell, entry.parent, entry.fromRoot);
       ++counts_.reached;
       ++counts_.expanded;
@@ -363,13 +365,9 @@ void CertifiedSearch::forEachTreeEdge(
     const bool fromCell = parentOf(leaf, parent);
     edge(poseOf(parent, !fromCell), space_.grid().centre(leaf));
   };
-  const Se2CellGrid& g = space_.grid();
-  for (std::uint32_t t = 0; t < g.cellsTheta; ++t)
-    for (std::uint32_t y = 0; y < g.cellsY; ++y)
-      for (std::uint32_t x = 0; x < g.cellsX; ++x) {
-        const CellKey key = CellKey::make(0, x, y, t);
-        if (tree_.isLeaf(key)) visit(key);
-      }
+  // A split leaf is no longer in the tree (refinement leaves reached leaves whole).
+  for (const CellKey& leaf : reachedLevelZero_)
+    if (tree_.isLeaf(leaf)) visit(leaf);
   for (const auto& [leaf, state] : fine_)
     if (tree_.isLeaf(leaf)) visit(leaf);
 }

@@ -116,7 +116,8 @@ class CertifiedSearch {
   bool constrained_;
   CellTree tree_;
   ZeroedBytes levelZeroFlags_;
-  ZeroedBytes levelZeroParent_;  // direction 0..26 from its parent, or a marker
+  ZeroedBytes levelZeroParent_;            // direction 0..26 from its parent, or a marker
+  std::vector<CellKey> reachedLevelZero_;  // in the order reached: the tree without a grid scan
   std::unordered_map<CellKey, LeafState, CellKeyHash> fine_;        // leaves below level 0
   std::unordered_map<CellKey, LeafState, CellKeyHash> farParents_;  // level-0 leaves, other parents
   std::vector<OpenEntry> open_;  // a binary heap (std::push_heap with greater)

@@ -192,6 +192,21 @@ TEST(PotentialField, ThreadsASlotNoCellCentreFitsByRefining) {
     }
 }
 
+TEST(PotentialField, TheCertifiedSearchTreeHoldsEveryLeafReached) {
+  // The slot is threaded by refining: the tree has leaves of several levels. Each reached leaf is
+  // one vertex (the start leaf as the exact start), entered by one edge from its parent.
+  const auto q = test::makeObjectQuery("tests/data/scenes/slot.yaml", "bar");
+  const PfRun run = runPf(q, 10.0);
+  ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_GT(run.planner->counts().splits, 0u);
+  ob::PlannerData data(q.si);
+  run.planner->getPlannerData(data);
+  const std::uint64_t reached = run.planner->counts().reached;
+  EXPECT_EQ(data.numVertices(), reached);
+  EXPECT_EQ(data.numEdges(), reached - 1);
+  EXPECT_EQ(data.numStartVertices(), 1u);
+}
+
 TEST(PotentialField, EveryPathPassesTheMotionValidatorOnRandomQueries) {
   // koga1992's objects between random valid poses, others at their goals or initial poses.
   std::mt19937 rng(5);
