@@ -45,6 +45,41 @@ PfRun runPf(const test::ObjectQuery& q, double seconds = 30.0,
   return run;
 }
 
+/// koga1992's ARM_1 from rest to (0.9, 0.4, 0), ARM_2 at rest: a transit on the joint grid.
+struct ArmTransit {
+  explicit ArmTransit(const ob::SpaceInformationPtr& space)
+      : si(space), start(space), goal(space) {}
+  ob::SpaceInformationPtr si;
+  ob::ScopedState<> start, goal;
+};
+
+ArmTransit armTransitQuery() {
+  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  auto geometry = std::make_shared<SceneGeometry>(scene);
+  ArmTransit transit(makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {}));
+  setArmConfig(transit.start.get(), scene.arms[0].rest);
+  setArmConfig(transit.goal.get(), {0.9, 0.4, 0.0});
+  return transit;
+}
+
+struct ArmPlanner {
+  std::shared_ptr<PotentialField> planner;
+  ob::ProblemDefinitionPtr pdef;
+};
+
+/// pf on the transit, set up, with the direct connection off (the search is what is tested).
+ArmPlanner armPlanner(const ArmTransit& transit,
+                      const std::function<void(PotentialField&)>& tune = {}) {
+  ArmPlanner run{std::make_shared<PotentialField>(transit.si),
+                 std::make_shared<ob::ProblemDefinition>(transit.si)};
+  run.pdef->setStartAndGoalStates(transit.start.get(), transit.goal.get());
+  run.planner->setProblemDefinition(run.pdef);
+  run.planner->setDirectConnection(false);
+  if (tune) tune(*run.planner);
+  run.planner->setup();
+  return run;
+}
+
 /// Every state valid and every segment accepted by the shared motion validator; ends match.
 void expectValidPath(const test::ObjectQuery& q, og::PathGeometric& path) {
   ASSERT_GE(path.getStateCount(), 2u);
@@ -266,19 +301,10 @@ TEST(PotentialField, DirectConnectionSkipsTheSearchOnlyWhenTheStraightMotionIsFr
 }
 
 TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
-  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
-  auto geometry = std::make_shared<SceneGeometry>(scene);
-  auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});
-  ob::ScopedState<> start(si), goal(si);
-  setArmConfig(start.get(), scene.arms[0].rest);
-  setArmConfig(goal.get(), {0.9, 0.4, 0.0});
-  ASSERT_TRUE(si->isValid(goal.get()));
-  auto planner = std::make_shared<PotentialField>(si);
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(start.get(), goal.get());
-  planner->setProblemDefinition(pdef);
-  planner->setDirectConnection(false);
-  planner->setup();
+  const ArmTransit transit = armTransitQuery();
+  const auto& si = transit.si;
+  ASSERT_TRUE(si->isValid(transit.goal.get()));
+  const auto [planner, pdef] = armPlanner(transit);
   ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0 * plannerTimeScale())),
             ob::PlannerStatus::EXACT_SOLUTION);
   EXPECT_EQ(planner->potential()->name(), "grid_nf1");
@@ -295,23 +321,14 @@ TEST(PotentialField, PlansArmTransitsWithTheJointGridWavefront) {
 // checked from their record: the same path as an NF1 search alone, with those moves not swept
 // again.
 TEST(PotentialField, TheNf1SearchRecallsTheMovesTheDistanceSearchChecked) {
-  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
-  auto geometry = std::make_shared<SceneGeometry>(scene);
-  auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});
-  ob::ScopedState<> start(si), goal(si);
-  setArmConfig(start.get(), scene.arms[0].rest);
-  setArmConfig(goal.get(), {0.9, 0.4, 0.0});
+  const ArmTransit transit = armTransitQuery();
+  const auto& si = transit.si;
   auto solve = [&](unsigned distanceFirst) {
-    auto planner = std::make_shared<PotentialField>(si);
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(start.get(), goal.get());
-    planner->setProblemDefinition(pdef);
-    planner->setDirectConnection(false);
-    planner->setDistanceFirst(distanceFirst);
-    planner->setup();
-    EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0 * plannerTimeScale())),
+    const auto run =
+        armPlanner(transit, [&](PotentialField& pf) { pf.setDistanceFirst(distanceFirst); });
+    EXPECT_EQ(run.planner->solve(ob::timedPlannerTerminationCondition(30.0 * plannerTimeScale())),
               ob::PlannerStatus::EXACT_SOLUTION);
-    return std::make_pair(planner, pdef);
+    return std::make_pair(run.planner, run.pdef);
   };
   const auto [alone, alonePdef] = solve(0);
   const auto [after, afterPdef] = solve(24);  // gives up: the NF1 search alone expands 36
@@ -343,20 +360,10 @@ TEST(PotentialField, ASearchEmptiedByAStoppedPotentialReportsTheTimeLimit) {
       return std::numeric_limits<double>::infinity();
     }
   };
-  const Scene scene = loadScene(test::sourcePath("scenes/koga1992.yaml"));
-  auto geometry = std::make_shared<SceneGeometry>(scene);
-  auto si = makeArmSpaceInformation(geometry, 0, geometry->restConfigs(), {});
-  ob::ScopedState<> start(si), goal(si);
-  setArmConfig(start.get(), scene.arms[0].rest);
-  setArmConfig(goal.get(), {0.9, 0.4, 0.0});
+  const ArmTransit transit = armTransitQuery();
   for (const bool fired : {true, false}) {
-    auto planner = std::make_shared<PotentialField>(si);
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(start.get(), goal.get());
-    planner->setProblemDefinition(pdef);
-    planner->setDirectConnection(false);
-    planner->setPotential(std::make_shared<StoppedPotential>());
-    planner->setup();
+    const auto [planner, pdef] = armPlanner(
+        transit, [](PotentialField& pf) { pf.setPotential(std::make_shared<StoppedPotential>()); });
     const ob::PlannerTerminationCondition ptc([fired] { return fired; });
     EXPECT_EQ(planner->solve(ptc), ob::PlannerStatus::TIMEOUT);
     EXPECT_EQ(planner->answer(), PotentialFieldAnswer::NotFoundAtResolution);
