@@ -11,6 +11,7 @@ add_library(mamp_planners SHARED
   src/grid_search.cpp
   src/passable_connectivity.cpp
   src/grid_nf1_potential.cpp
+  src/forwarding_planner.cpp
   src/guarded_planner.cpp
   src/nf1.cpp
   src/param_value_check.cpp

@@ -9,31 +9,21 @@
 // C-space and potential included) is inside it.
 #pragma once
 
-#include <ompl/base/Planner.h>
+#include "mamp/planners/forwarding_planner.h"
 
 namespace mamp::bench {
 
-class SolveTimer : public ompl::base::Planner {
+class SolveTimer : public planners::ForwardingPlanner {
  public:
-  explicit SolveTimer(ompl::base::PlannerPtr inner);
+  explicit SolveTimer(ompl::base::PlannerPtr inner) : ForwardingPlanner(std::move(inner)) {}
 
-  using ompl::base::Planner::solve;  // the overloads taking a time, which call this one
+  using ForwardingPlanner::solve;
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
-  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
-  void clear() override;
-  void clearQuery() override;
-  void getPlannerData(ompl::base::PlannerData& data) const override;
-  void setup() override;
-  void checkValidity() override;
 
-  const ompl::base::PlannerPtr& inner() const { return inner_; }
   /// Wall-clock seconds of the inner planner's last solve().
   double lastSolveSeconds() const { return lastSolveSeconds_; }
 
  private:
-  void copyInnerProperties();
-
-  ompl::base::PlannerPtr inner_;
   double lastSolveSeconds_ = 0.0;
 };
 

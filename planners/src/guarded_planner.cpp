@@ -9,22 +9,11 @@ namespace mamp::planners {
 namespace ob = ompl::base;
 
 GuardedPlanner::GuardedPlanner(ob::PlannerPtr inner, std::string registryName, Origin origin)
-    : ob::Planner(inner->getSpaceInformation(), inner->getName()),
-      inner_(std::move(inner)),
+    : ForwardingPlanner(std::move(inner)),
       registryName_(std::move(registryName)),
-      origin_(std::move(origin)) {
-  // The inner planner's parameters are shared, not copied: setting one here sets it there.
-  params_.include(inner_->params());
-  copyInnerProperties();
-}
+      origin_(std::move(origin)) {}
 
-void GuardedPlanner::copyInnerProperties() {
-  specs_ = inner_->getSpecs();
-  plannerProgressProperties_ = inner_->getPlannerProgressProperties();
-}
-
-template <typename Call>
-void GuardedPlanner::guarded(const char* what, Call&& call) const {
+void GuardedPlanner::forward(const char* what, const std::function<void()>& call) const {
   const auto fail = [&](const std::string& why) {
     throw InputError(origin_.place(), 0, 0,
                      "planner '" + registryName_ + "' (" + origin_.describe() + ") threw in " +
@@ -37,35 +26,6 @@ void GuardedPlanner::guarded(const char* what, Call&& call) const {
   } catch (...) {
     fail("an exception that is not a std::exception");
   }
-}
-
-void GuardedPlanner::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
-  ob::Planner::setProblemDefinition(pdef);
-  guarded("setProblemDefinition()", [&] { inner_->setProblemDefinition(pdef); });
-}
-
-ob::PlannerStatus GuardedPlanner::solve(const ob::PlannerTerminationCondition& ptc) {
-  ob::PlannerStatus status;
-  guarded("solve()", [&] { status = inner_->solve(ptc); });
-  return status;
-}
-
-void GuardedPlanner::clear() {
-  ob::Planner::clear();
-  guarded("clear()", [&] { inner_->clear(); });
-}
-
-void GuardedPlanner::clearQuery() {
-  ob::Planner::clearQuery();
-  guarded("clearQuery()", [&] { inner_->clearQuery(); });
-}
-
-void GuardedPlanner::getPlannerData(ob::PlannerData& data) const {
-  guarded("getPlannerData()", [&] { inner_->getPlannerData(data); });
-}
-
-void GuardedPlanner::checkValidity() {
-  guarded("checkValidity()", [&] { inner_->checkValidity(); });
 }
 
 void GuardedPlanner::setup() {

@@ -10,33 +10,21 @@
 
 #include <string>
 
-#include <ompl/base/Planner.h>
-
+#include "mamp/planners/forwarding_planner.h"
 #include "mamp/planners/planner_registry.h"
 
 namespace mamp::planners {
 
-class GuardedPlanner : public ompl::base::Planner {
+class GuardedPlanner : public ForwardingPlanner {
  public:
   GuardedPlanner(ompl::base::PlannerPtr inner, std::string registryName, Origin origin);
 
-  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
-  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
-  void clear() override;
-  void clearQuery() override;
-  void getPlannerData(ompl::base::PlannerData& data) const override;
   void setup() override;
-  void checkValidity() override;
-
-  const ompl::base::PlannerPtr& inner() const { return inner_; }
 
  private:
-  /// Runs `call` on the inner planner; an exception becomes an InputError naming it.
-  template <typename Call>
-  void guarded(const char* what, Call&& call) const;
-  void copyInnerProperties();
+  /// An exception from `call` becomes an InputError naming the planner.
+  void forward(const char* what, const std::function<void()>& call) const override;
 
-  ompl::base::PlannerPtr inner_;
   std::string registryName_;
   Origin origin_;
 };
