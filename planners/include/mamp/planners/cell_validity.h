@@ -53,9 +53,11 @@ class CellValidity {
   const ompl::base::SpaceInformation& si_;
   std::vector<std::uint8_t> known_;
   ompl::base::State* probe_;
-  std::vector<double*> probeValues_;
   std::vector<unsigned> ignoredAxes_;
   std::uint64_t checks_ = 0;
+  // Last: the members before it keep the offsets that potential plugins, built against this
+  // inline class, were compiled with.
+  std::vector<double*> probeValues_;
 };
 
 }  // namespace mamp::planners
