@@ -15,6 +15,7 @@ option(MAMP_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 include(cmake/MampDependencies.cmake)
 include(cmake/MampSanitizers.cmake)
 include(cmake/MampWarnings.cmake)
+include(cmake/MampPrecompiledHeaders.cmake)
 include(cmake/MampLibraries.cmake)
 include(cmake/MampPlugin.cmake)
 

@@ -9,6 +9,7 @@ add_library(mamp_render
 target_include_directories(mamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mamp_render PUBLIC mamp_sequencing mamp_core PkgConfig::CAIRO PRIVATE GIF::GIF)
 mamp_set_warnings(mamp_render)
+mamp_precompile_headers(mamp_render)
 
 # The OMPL.app importer (`mamp import-omplapp`): .cfg reading, mesh projection with Assimp
 # (merged by core's region union; Boost.Geometry for validity checks and hulls).
@@ -25,6 +26,9 @@ add_library(mamp_import
 target_include_directories(mamp_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mamp_import PUBLIC mamp_planners mamp_core PRIVATE assimp::assimp Boost::boost)
 mamp_set_warnings(mamp_import)
+mamp_precompile_headers(mamp_import)
+set_source_files_properties(import/robot_outline.cpp import/mesh_footprint.cpp
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 
 # The graphic simulator behind `mamp view`: a session (scene, goals, plans) served over HTTP
 # with cpp-httplib to a page (app/viewer/assets/) compiled into the program.
@@ -53,6 +57,7 @@ target_link_libraries(mamp_viewer
   PUBLIC mamp_sequencing mamp_planners mamp_core nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HTTPLIB)
 mamp_set_warnings(mamp_viewer)
+mamp_precompile_headers(mamp_viewer)
 
 # The command-line program: one file per sub-command under cli/.
 add_executable(mamp
@@ -79,3 +84,4 @@ target_link_libraries(mamp PRIVATE mamp_bench mamp_import mamp_render mamp_viewe
 # `mamp bench` finds benchmarks/plot_results.py in the source tree.
 target_compile_definitions(mamp PRIVATE MAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mamp_set_warnings(mamp)
+mamp_precompile_headers(mamp <CLI/CLI.hpp> <nlohmann/json.hpp>)

@@ -17,6 +17,7 @@ target_link_libraries(mamp_micro_benchmarks PRIVATE
   mamp_planners mamp_core benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(mamp_micro_benchmarks PRIVATE MAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mamp_set_warnings(mamp_micro_benchmarks)
+mamp_precompile_headers(mamp_micro_benchmarks <benchmark/benchmark.h>)
 endif()
 
 # ---------------------------------------------------------------------------------------------
@@ -36,3 +37,4 @@ add_library(mamp_bench
 target_include_directories(mamp_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mamp_bench PUBLIC mamp_sequencing mamp_planners mamp_core nlohmann_json::nlohmann_json)
 mamp_set_warnings(mamp_bench)
+mamp_precompile_headers(mamp_bench <nlohmann/json.hpp>)

@@ -35,3 +35,5 @@ target_link_libraries(mamp_core
   PUBLIC Eigen3::Eigen mamp::ompl yaml-cpp
   PRIVATE fcl ccd Boost::boost)
 mamp_set_warnings(mamp_core)
+mamp_precompile_headers(mamp_core)
+set_source_files_properties(src/exact_geometry.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

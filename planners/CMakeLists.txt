@@ -30,3 +30,4 @@ add_library(mamp_planners SHARED
 mamp_shared_library(mamp_planners planners)
 target_link_libraries(mamp_planners PUBLIC mamp_core mamp::ompl PRIVATE ${CMAKE_DL_LIBS})
 mamp_set_warnings(mamp_planners)
+mamp_precompile_headers(mamp_planners)

@@ -25,3 +25,4 @@ target_link_libraries(mamp_sequencing
   PUBLIC mamp_planners mamp_core nlohmann_json::nlohmann_json
   PRIVATE Threads::Threads)  # the parallelizer makes its candidates concurrently
 mamp_set_warnings(mamp_sequencing)
+mamp_precompile_headers(mamp_sequencing)

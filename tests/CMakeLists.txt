@@ -15,11 +15,16 @@ function(mamp_add_test_suite name folder)
     MAMP_EXECUTABLE="$<TARGET_FILE:mamp>"
     MAMP_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
   mamp_set_warnings(${name})
+  mamp_precompile_headers(${name} <gtest/gtest.h> <gmock/gmock.h> <fstream> <random> <sstream>)
   add_dependencies(${name} mamp mamp_test_plugins)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 mamp_add_test_suite(mamp_core_tests core mamp_core Boost::boost)
+# These configure Boost.Geometry by macros before including it.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/convex_decomposition_test.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/core/collision_property_test.cpp
+                            PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 mamp_add_test_suite(mamp_app_tests app mamp_import mamp_viewer PkgConfig::HTTPLIB GIF::GIF mamp_sequencing mamp_core)
 mamp_add_test_suite(mamp_planners_tests planners mamp_planners mamp_core)
 mamp_add_test_suite(mamp_sequencing_tests sequencing mamp_sequencing mamp_planners mamp_core)
