@@ -54,7 +54,10 @@ foreach(mode headers examples)
   add_test(NAME InstalledPackage.${mode}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check_installed_package.sh ${mode}
                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-  set_tests_properties(InstalledPackage.${mode} PROPERTIES TIMEOUT 1200)
+  # The longest tests (minutes, against seconds for the rest): started first, so that ctest -j
+  # does not run one alone at the end. Without the cost data of an earlier run, ctest orders by
+  # COST.
+  set_tests_properties(InstalledPackage.${mode} PROPERTIES TIMEOUT 1200 COST 10000)
 endforeach()
 
 # `mamp view` as people and programs use it: headless Chromium through Selenium (the scenario of

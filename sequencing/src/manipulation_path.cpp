@@ -21,12 +21,19 @@ std::vector<ArmConfig> carryConfigsAt(const Scene& scene, const Motion& motion, 
   if (f <= 0.0) return motion.configs[w];
   if (f >= 1.0) return motion.configs[w + 1];
   std::vector<ArmConfig> configs;
-  const Pose2 pose = interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
-  for (std::size_t k = 0; k < motion.arms.size(); ++k) {
-    const auto q = holdConfiguration(scene, motion.object, pose, motion.grasp.holds[k]);
-    configs.push_back(q ? *q : interpolate(motion.configs[w][k], motion.configs[w + 1][k], f));
-  }
+  configs.reserve(motion.arms.size());
+  for (std::size_t k = 0; k < motion.arms.size(); ++k)
+    configs.push_back(carryConfigAt(scene, motion, w, f, k));
   return configs;
+}
+
+ArmConfig carryConfigAt(const Scene& scene, const Motion& motion, std::size_t w, double f,
+                        std::size_t k) {
+  if (f <= 0.0) return motion.configs[w][k];
+  if (f >= 1.0) return motion.configs[w + 1][k];
+  const Pose2 pose = interpolate(motion.objectPoses[w], motion.objectPoses[w + 1], f);
+  const auto q = holdConfiguration(scene, motion.object, pose, motion.grasp.holds[k]);
+  return q ? *q : interpolate(motion.configs[w][k], motion.configs[w + 1][k], f);
 }
 
 namespace {

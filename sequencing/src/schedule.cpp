@@ -108,7 +108,7 @@ ArmConfig ScheduleTimeline::armAt(int arm, double t) const {
       std::find(motion.arms.begin(), motion.arms.end(), arm) - motion.arms.begin());
   const auto [w, f] = locate(motion, t - latest->start);
   if (motion.configs.size() < 2) return motion.configs.back()[k];
-  if (motion.kind == Motion::Kind::Carry) return carryConfigsAt(*scene_, motion, w, f)[k];
+  if (motion.kind == Motion::Kind::Carry) return carryConfigAt(*scene_, motion, w, f, k);
   return interpolate(motion.configs[w][k], motion.configs[w + 1][k], f);
 }
 

@@ -76,5 +76,8 @@ void timeMotion(const Scene& scene, Motion& motion, double maxJointSpeed);
 /// holder's wrist stays exactly on its grasp point (joint interpolation where IK fails).
 std::vector<ArmConfig> carryConfigsAt(const Scene& scene, const Motion& motion, std::size_t w,
                                       double f);
+/// The configuration of the carry's k-th holder alone, as carryConfigsAt computes it.
+ArmConfig carryConfigAt(const Scene& scene, const Motion& motion, std::size_t w, double f,
+                        std::size_t k);
 
 }  // namespace mamp::sequencing
