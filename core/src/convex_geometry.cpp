@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mamp {
 
@@ -196,6 +197,41 @@ bool convexContains(const Polygon& convex, const Vec2& point, double margin) {
       return false;
   }
   return true;
+}
+
+namespace {
+
+/// Whether an edge normal of `edges` separates `edges` (below) from `other` (above) by > margin.
+bool someEdgeSeparates(const Polygon& edges, const Polygon& other, double margin) {
+  const std::size_t n = edges.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 edge = edges.vertices[(i + 1) % n] - edges.vertices[i];
+    const double length = edge.norm();
+    if (!(length > 0.0)) continue;
+    const Vec2 normal(edge.y() / length, -edge.x() / length);
+    // Either side of the axis may hold `edges` (the winding is not assumed).
+    double lowA = std::numeric_limits<double>::infinity(), highA = -lowA;
+    for (const Vec2& v : edges.vertices) {
+      const double d = normal.dot(v);
+      lowA = std::min(lowA, d);
+      highA = std::max(highA, d);
+    }
+    double lowB = std::numeric_limits<double>::infinity(), highB = -lowB;
+    for (const Vec2& v : other.vertices) {
+      const double d = normal.dot(v);
+      lowB = std::min(lowB, d);
+      highB = std::max(highB, d);
+    }
+    if (lowB - highA > margin || lowA - highB > margin) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool separatedByEdgeNormal(const Polygon& a, const Polygon& b, double margin) {
+  if (a.size() == 0 || b.size() == 0) return false;
+  return someEdgeSeparates(a, b, margin) || someEdgeSeparates(b, a, margin);
 }
 
 }  // namespace mamp

@@ -81,11 +81,13 @@ void checkFramesAndIntervals(validation::ValidationContext& context,
   using namespace validation;
   const auto& frames = context.plan.frames;
   context.computeFrameStates();
+  StateView view;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const int frame = static_cast<int>(k);
     ++context.framesChecked;
     ++context.statesChecked;
-    checkStateGeometry(context, frames[k].t, CheckPoint::atFrame(frame), frameView(context, frame));
+    frameView(context, frame, view);
+    checkStateGeometry(context, frames[k].t, CheckPoint::atFrame(frame), view);
     holds.checkFrame(frame);
     if (k + 1 == frames.size()) continue;
     holds.checkMotionHeld(frame);

@@ -1,5 +1,5 @@
-// Property test of the collision adapter (collision.h) against the exact Boost.Geometry
-// predicates.
+// Property test of the collision adapter (collision.h), and of the validator's separating-axis
+// filter (convex_geometry.h), against the exact Boost.Geometry predicates.
 //
 // FCL 0.7's GJK is unreliable on these planar queries: with the default libccd solver it reports
 // Convex-vs-Convex contacts for shapes up to ~0.05 apart, and its own GJK (GST_INDEP) reports
@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "mamp/core/collision.h"
+#include "mamp/core/convex_geometry.h"
 #include "mamp/core/exact_geometry.h"
 #include "support/test_budget.h"
 
@@ -435,6 +436,53 @@ TEST(CollisionPropertyTest, TouchingCountsAndAHairlineGapDoesNot) {
   const CollisionShape diamond(Polygon{{{0, -1}, {1, 0}, {0, 1}, {-1, 0}}});
   EXPECT_FALSE(shapesCollide(square, {}, diamond, {2.0 + 1e-9, 0.5, 0.0}));
   EXPECT_TRUE(shapesCollide(square, {}, diamond, {2.0, 0.5, 0.0}));
+}
+
+// The validator's separating-axis filter (convex_geometry.h) spares the exact test only for pairs
+// it proves apart: on random pairs at and around contact it must never call a pair that shares a
+// point separated, and for two convex polygons apart by more than a hair it must find the axis.
+TEST(SeparatedByEdgeNormalProperty, NeverSeparatesTouchingPairsAndFindsConvexGaps) {
+  std::mt19937 rng(20261217);
+  const int kSamples = test::budgeted(6000);
+  int touchingOrOverlapping = 0, convexApart = 0, spared = 0;
+  for (int s = 0; s < kSamples; ++s) {
+    const Body a = randomBody(rng);
+    const Body b = randomBody(rng);
+    const Pose2 poseA{uniform(rng, -10, 10), uniform(rng, -10, 10), uniform(rng, -kPi, kPi)};
+    const Polygon worldA = transformed(a.polygon, poseA);
+    const double theta = uniform(rng, -kPi, kPi);
+    const Vec2 direction = rotate(Vec2::UnitX(), uniform(rng, -kPi, kPi));
+    const Vec2 start = transformPoint(poseA, a.inside) - rotate(b.inside, theta);
+    auto worldBAt = [&](double t) {
+      const Vec2 p = start + t * direction;
+      return transformed(b.polygon, Pose2{p.x(), p.y(), theta});
+    };
+    const double far = 2.0 * (a.size + b.size) + 1.0;
+    const double touch =
+        bisect(0.0, far, [&](double t) { return !exact::polygonsIntersect(worldA, worldBAt(t)); });
+    // At the contact found, a hair inside or outside it, or anywhere from overlap to far apart.
+    const int kind = uniformInt(rng, 0, 3);
+    const double t = kind == 0   ? touch
+                     : kind == 1 ? touch - logUniform(rng, 1e-12, 1e-1)
+                     : kind == 2 ? touch + logUniform(rng, 1e-12, 1e-1)
+                                 : uniform(rng, 0.0, far);
+    const Polygon worldB = worldBAt(t);
+    const double margin = bandFor(std::max(a.size, b.size));
+    const bool separated = separatedByEdgeNormal(worldA, worldB, margin);
+    spared += separated;
+    if (exact::polygonsIntersect(worldA, worldB)) {
+      ++touchingOrOverlapping;
+      EXPECT_FALSE(separated) << "sample " << s << ": a pair that shares a point is called apart";
+    } else if (a.convex && b.convex &&
+               exact::polygonDistance(worldA, worldB) > 1e-6 * std::max(1.0, a.size + b.size)) {
+      ++convexApart;
+      EXPECT_TRUE(separated) << "sample " << s << ": convex pair apart, no axis found";
+    }
+  }
+  std::printf("[ separating axis ] samples %d: sharing a point %d, convex apart %d, spared %d\n",
+              kSamples, touchingOrOverlapping, convexApart, spared);
+  EXPECT_GT(touchingOrOverlapping, kSamples / 10);
+  EXPECT_GT(convexApart, kSamples / 20);
 }
 
 // A pair found by the property test: FCL 0.7's own GJK (GST_INDEP), on the prisms the adapter

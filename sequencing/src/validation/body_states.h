@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "mamp/core/aabb.h"
 #include "mamp/core/capsule.h"
@@ -24,6 +25,16 @@ struct ArmState {
 struct ObjectState {
   Polygon world;
   Aabb2 box;
+};
+
+/// The bodies of one state, by pointer into frame states or scratch states. `movingObjects` and
+/// `movingArms` (null: everything) restrict the checks to what may have changed since the last
+/// checked state.
+struct StateView {
+  std::vector<const ObjectState*> objects;
+  std::vector<const ArmState*> arms;
+  const std::vector<char>* movingObjects = nullptr;
+  const std::vector<char>* movingArms = nullptr;
 };
 
 ArmState makeArmState(const Arm& arm, const ArmConfig& q);

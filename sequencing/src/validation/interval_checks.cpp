@@ -75,7 +75,11 @@ void checkStatesBetween(ValidationContext& c, int k) {
   const Scene& scene = c.scene;
   const PlanFrame& f0 = c.plan.frames[k];
   const PlanFrame& f1 = c.plan.frames[k + 1];
-  std::vector<char> movingArms(scene.arms.size(), 0), movingObjects(scene.objects.size(), 0);
+  auto& scratch = c.intervalScratch;
+  std::vector<char>& movingArms = scratch.movingArms;
+  std::vector<char>& movingObjects = scratch.movingObjects;
+  movingArms.assign(scene.arms.size(), 0);
+  movingObjects.assign(scene.objects.size(), 0);
   double travel = 0.0;  // bound on how far any point travels along the interpolation
   bool any = false;
   for (std::size_t a = 0; a < scene.arms.size(); ++a) {
@@ -100,9 +104,11 @@ void checkStatesBetween(ValidationContext& c, int k) {
       static_cast<int>(std::clamp(wanted, 1.0, static_cast<double>(c.options.maxSubsteps)));
   if (n <= 1) return;
 
-  std::vector<ObjectState> objectScratch(scene.objects.size());
-  std::vector<ArmState> armScratch(scene.arms.size());
-  StateView view;
+  std::vector<ObjectState>& objectScratch = scratch.objects;
+  std::vector<ArmState>& armScratch = scratch.arms;
+  objectScratch.resize(scene.objects.size());
+  armScratch.resize(scene.arms.size());
+  StateView& view = scratch.view;
   view.objects.resize(scene.objects.size());
   view.arms.resize(scene.arms.size());
   view.movingObjects = &movingObjects;

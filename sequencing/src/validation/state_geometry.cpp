@@ -1,5 +1,6 @@
 #include "validation/state_geometry.h"
 
+#include "mamp/core/convex_geometry.h"
 #include "mamp/core/exact_geometry.h"
 
 namespace mamp::sequencing::validation {
@@ -26,7 +27,9 @@ void checkObjects(ValidationContext& c, double t, const CheckPoint& where, const
                 });
     for (std::size_t b = 0; b < scene.obstacles.size(); ++b) {
       if (!state.box.overlaps(c.obstacleBoxes[b])) continue;
-      if (!exact::polygonsIntersect(state.world, scene.obstacles[b].polygon)) continue;
+      if (separatedByEdgeNormal(state.world, scene.obstacles[b].polygon, c.separationMargin) ||
+          !exact::polygonsIntersect(state.world, scene.obstacles[b].polygon))
+        continue;
       c.log.add(ViolationKind::ObjectObstacleCollision, t, where,
                 {c.objectName(static_cast<int>(o)), scene.obstacles[b].name},
                 [&] { return "the object touches or overlaps the obstacle " + where.text(); });
@@ -36,7 +39,9 @@ void checkObjects(ValidationContext& c, double t, const CheckPoint& where, const
     for (std::size_t j = i + 1; j < objects.size(); ++j) {
       if (!moving(s.movingObjects, i) && !moving(s.movingObjects, j)) continue;
       if (!objects[i]->box.overlaps(objects[j]->box)) continue;
-      if (!exact::polygonsIntersect(objects[i]->world, objects[j]->world)) continue;
+      if (separatedByEdgeNormal(objects[i]->world, objects[j]->world, c.separationMargin) ||
+          !exact::polygonsIntersect(objects[i]->world, objects[j]->world))
+        continue;
       c.log.add(ViolationKind::ObjectObjectCollision, t, where,
                 {c.objectName(static_cast<int>(i)), c.objectName(static_cast<int>(j))},
                 [&] { return "the objects touch or overlap " + where.text(); });
@@ -79,11 +84,12 @@ void checkStateGeometry(ValidationContext& c, double t, const CheckPoint& where,
   }
 }
 
-StateView frameView(const ValidationContext& c, int k) {
-  StateView view;
+void frameView(const ValidationContext& c, int k, StateView& view) {
+  view.objects.clear();
+  view.arms.clear();
+  view.movingObjects = view.movingArms = nullptr;
   for (const auto& s : c.objectStates[k]) view.objects.push_back(&s);
   for (const auto& s : c.armStates[k]) view.arms.push_back(&s);
-  return view;
 }
 
 }  // namespace mamp::sequencing::validation

@@ -23,7 +23,9 @@ ValidationContext::ValidationContext(const Scene& scene_, const Plan& plan_,
                                      const ValidationOptions& options_)
     : scene(scene_), plan(plan_), options(options_) {
   const double size = std::max(scene.workspace.width(), scene.workspace.height());
-  positionTolerance = options.positionTolerance * (std::isfinite(size) && size > 0 ? size : 1.0);
+  const double scale = std::isfinite(size) && size > 0 ? size : 1.0;
+  positionTolerance = options.positionTolerance * scale;
+  separationMargin = 1e-9 * std::max(1.0, scale);
   timeTolerance =
       options.motionTolerance * std::max(1.0, std::isfinite(plan.makespan) ? plan.makespan : 1.0);
   for (const auto& obstacle : scene.obstacles)
@@ -45,12 +47,20 @@ void ValidationContext::computeFrameStates() {
   objectStates.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const PlanFrame& f = plan.frames[k];
+    const PlanFrame* previous = k > 0 ? &plan.frames[k - 1] : nullptr;
     armStates[k].reserve(scene.arms.size());
     for (std::size_t a = 0; a < scene.arms.size(); ++a)
-      armStates[k].push_back(makeArmState(scene.arms[a], f.arms[a]));
+      armStates[k].push_back(previous && previous->arms[a] == f.arms[a]
+                                 ? armStates[k - 1][a]
+                                 : makeArmState(scene.arms[a], f.arms[a]));
     objectStates[k].reserve(scene.objects.size());
-    for (std::size_t o = 0; o < scene.objects.size(); ++o)
-      objectStates[k].push_back(makeObjectState(scene.objects[o], f.objects[o]));
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      const bool still = previous && previous->objects[o].x == f.objects[o].x &&
+                         previous->objects[o].y == f.objects[o].y &&
+                         previous->objects[o].theta == f.objects[o].theta;
+      objectStates[k].push_back(still ? objectStates[k - 1][o]
+                                      : makeObjectState(scene.objects[o], f.objects[o]));
+    }
   }
 }
 

@@ -27,6 +27,9 @@ struct ValidationContext {
   double timeTolerance = 0.0;      // options.motionTolerance times max(1, makespan)
   double sampleStep = 0.0;    // between frames: checked states at most substepFraction * this apart
   bool densityUsable = true;  // max_step is a positive number
+  // A gap the float separating-axis filter must exceed before it spares the exact test: far above
+  // its rounding (a few ulps of the coordinates), far below any tolerance.
+  double separationMargin = 0.0;
   std::vector<Aabb2> obstacleBoxes;  // per obstacle
   std::vector<double> objectRadii;   // per object, around its frame origin
 
@@ -36,13 +39,22 @@ struct ValidationContext {
   std::vector<std::vector<ArmState>> armStates;        // [frame][arm]
   std::vector<std::vector<ObjectState>> objectStates;  // [frame][object]
 
+  // Storage the interval checks reuse from one interval to the next.
+  struct IntervalScratch {
+    std::vector<char> movingArms, movingObjects;
+    std::vector<ArmState> arms;
+    std::vector<ObjectState> objects;
+    StateView view;
+  } intervalScratch;
+
   std::size_t framesChecked = 0;
   std::size_t statesChecked = 0;  // frames plus interpolated states
 
   const std::string& armName(int arm) const { return scene.arms[arm].name; }
   const std::string& objectName(int object) const { return scene.objects[object].name; }
 
-  /// Fills armStates and objectStates for every frame.
+  /// Fills armStates and objectStates for every frame (a body that has not moved since the last
+  /// frame is copied, not computed again).
   void computeFrameStates();
 };
 

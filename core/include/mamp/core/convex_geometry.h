@@ -42,4 +42,11 @@ double radiusAboutOrigin(const Polygon& polygon);
 /// Uses the edges' half-planes, so the margin is exact for edges and mitred at corners.
 bool convexContains(const Polygon& convex, const Vec2& point, double margin = 0.0);
 
+/// True when the normal of some edge of `a` or `b` separates the two vertex sets by a gap wider
+/// than `margin`: then the closed polygons share no point. Sound for any simple polygons (each
+/// lies in its vertices' hull, whose projection is the vertices'). Two convex polygons apart
+/// always have such an axis, with a positive gap that only pairs about `margin` apart can fall
+/// under. A cheap filter before an exact intersection test.
+bool separatedByEdgeNormal(const Polygon& a, const Polygon& b, double margin);
+
 }  // namespace mamp
