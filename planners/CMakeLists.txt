@@ -6,6 +6,7 @@ add_library(mamp_planners SHARED
   src/cell_tree.cpp
   src/certified_cspace.cpp
   src/certified_search.cpp
+  src/cspace_distance.cpp
   src/cspace_cache.cpp
   src/cspace_layer.cpp
   src/grid_search.cpp

@@ -121,7 +121,11 @@ class QueryCommand : public Command {
                 << pf.layersReused << " reused; " << pf.cspaceSeconds * 1000.0 << " ms\n"
                 << "search   " << pf.validityChecks << " validity checks, " << pf.motionChecks
                 << " motion checks, " << pf.freeMoves << " free moves, " << pf.splits
-                << " cells split (deepest level " << pf.deepestLevel << ")\n";
+                << " cells split (deepest level " << pf.deepestLevel << ")";
+      if (pf.distanceCells > 0)
+        std::cout << "; ordered by the C-space NF1 after the first proof (" << pf.distanceCells
+                  << " cells)";
+      std::cout << "\n";
     }
 
     if (!output_.empty()) {

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "mamp/core/math.h"
 #include "mamp/core/object_space.h"
 #include "mamp/planners/cspace/passable_connectivity.h"
 
@@ -31,13 +32,14 @@ int wrappedStep(std::uint32_t from, std::uint32_t to, std::uint32_t cells) {
 CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSpace& space,
                                  const RigidBodyWorkspaceProvider& body,
                                  const GridPotential& potential, unsigned maxLevel,
-                                 std::uint64_t proofAfter)
+                                 std::uint64_t proofAfter, bool cspaceNf1)
     : si_(si),
       space_(space),
       body_(body),
       potential_(potential),
       maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
       proofAfter_(proofAfter),
+      cspaceNf1_(cspaceNf1),
       constrained_(body.rigidBodyWorkspace().hasConstraints),
       tree_(space.grid()),
       levelZeroFlags_(space.grid().levelZeroCount()),
@@ -162,8 +164,7 @@ void CertifiedSearch::push(const CellKey& cell, const CellKey& parent, bool from
     if (f & kQueued) return;
     f |= kQueued;
   }
-  setPose(probe_, space_.grid().centre(cell));
-  double u = potential_.value(space_.grid().levelZeroIndex(cell), probe_);
+  double u = potentialAt(cell);
   if (!std::isfinite(u)) {
     // A potential may rule out a leaf next to the goal's whose straight move to the goal is free.
     if (!tree_.touch(cell, goalLeaf_)) return;
@@ -171,6 +172,30 @@ void CertifiedSearch::push(const CellKey& cell, const CellKey& parent, bool from
   }
   open_.push_back({u, c == CellClass::Empty ? 0u : 1u, order_++, cell, parent, fromRoot});
   std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+}
+
+double CertifiedSearch::potentialAt(const CellKey& cell) {
+  setPose(probe_, space_.grid().centre(cell));
+  const std::size_t index = space_.grid().levelZeroIndex(cell);
+  const double u = potential_.value(index, probe_);
+  if (!distance_) return u;
+  const std::uint16_t steps = distance_->steps(cell);
+  if (steps == CSpaceDistance::kUnreached) return std::numeric_limits<double>::infinity();
+  // Within one wave, the potential in (0, 1), increasing with it.
+  const double tie = std::isfinite(u) ? 0.5 + std::atan(u) / kPi : 0.75;
+  return steps + tie;
+}
+
+void CertifiedSearch::orderByCSpaceDistance(const ob::PlannerTerminationCondition& ptc) {
+  if (!cspaceNf1_ || distance_ || !trusted_ || !space_.rasterised()) return;
+  auto distance = std::make_unique<CSpaceDistance>(space_, goalLeaf_, ptc);
+  if (!distance->complete()) return;
+  distance_ = std::move(distance);
+  counts_.distanceCells = distance_->cellsReached();
+  for (OpenEntry& e : open_) e.potential = potentialAt(e.cell);
+  std::make_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+  for (Refused& r : refused_) r.potential = potentialAt(r.cell);
+  std::make_heap(refused_.begin(), refused_.end(), std::greater<Refused>());
 }
 
 bool CertifiedSearch::tryGoal(const CellKey& leaf, bool root) {
@@ -310,6 +335,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
                          8 * (counts_.splits + 1) <= coarseExpanded_;
       if (!provedOnce_ && counts_.expanded >= proofAfter_) {
         if (const auto answer = tryProof(ptc)) return *answer;
+        orderByCSpaceDistance(ptc);
       }
       if (eager && refineFrontier(ptc, open_.front().potential)) {
         ++counts_.rounds;
@@ -344,6 +370,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
     if (!provedOnce_ || (counts_.splits > 0 && counts_.rounds + 1 >= nextProofRound)) {
       nextProofRound = 2 * (counts_.rounds + 1);
       if (const auto answer = tryProof(ptc)) return *answer;
+      orderByCSpaceDistance(ptc);
     }
     if (ptc) return SearchAnswer::TimeLimit;
     const bool refined = refineFrontier(ptc, std::numeric_limits<double>::infinity());

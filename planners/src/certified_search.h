@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -19,6 +20,7 @@
 
 #include "mamp/core/rigid_body_workspace.h"
 #include "mamp/planners/cspace/cell_tree.h"
+#include "mamp/planners/cspace/cspace_distance.h"
 #include "mamp/planners/cspace/zeroed_bytes.h"
 #include "mamp/planners/grid_potential.h"
 
@@ -36,13 +38,14 @@ struct SearchCounts {
   unsigned rounds = 0;               // refinement rounds
   unsigned proofs = 0;               // connectivity tests run
   unsigned deepestLevel = 0;
+  std::uint64_t distanceCells = 0;  // cells the C-space NF1 reached (0: the search never used it)
 };
 
 class CertifiedSearch {
  public:
   CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
                   const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
-                  unsigned maxLevel, std::uint64_t proofAfter);
+                  unsigned maxLevel, std::uint64_t proofAfter, bool cspaceNf1 = true);
   ~CertifiedSearch();
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
@@ -90,6 +93,12 @@ class CertifiedSearch {
   };
 
   CellClass classOf(const CellKey& leaf);
+  /// The order of the open list: the potential, or once the C-space NF1 is built, its steps with
+  /// the potential breaking ties within a wave.
+  double potentialAt(const CellKey& cell);
+  /// After a connectivity test found start and goal connected: the C-space NF1 from the goal,
+  /// and the open and refused leaves ordered by it (once per search).
+  void orderByCSpaceDistance(const ompl::base::PlannerTerminationCondition& ptc);
   /// Rasterises the space if needed and asks whether start and goal are still connected.
   std::optional<SearchAnswer> tryProof(const ompl::base::PlannerTerminationCondition& ptc);
   std::uint8_t& flags(const CellKey& leaf);
@@ -111,7 +120,9 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
-  std::uint64_t proofAfter_;          // a search this large without a path first asks for a proof
+  std::uint64_t proofAfter_;  // a search this large without a path first asks for a proof
+  bool cspaceNf1_;            // order by the C-space NF1 once a proof found no answer
+  std::unique_ptr<CSpaceDistance> distance_;
   std::uint64_t coarseExpanded_ = 0;  // level-0 leaves entered: the budget for eager splits
   bool constrained_;
   CellTree tree_;

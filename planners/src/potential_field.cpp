@@ -62,6 +62,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                      &PotentialField::getKeepCache, "0,1");
   declareParam<unsigned>("proof_after", this, &PotentialField::setProofAfter,
                          &PotentialField::getProofAfter, "0:1:1000000000");
+  declareParam<bool>("cspace_nf1", this, &PotentialField::setCSpaceNf1,
+                     &PotentialField::getCSpaceNf1, "0,1");
 
   addPlannerProgressProperty("expanded cells INTEGER",
                              [this] { return std::to_string(counts_.expanded); });
@@ -225,7 +227,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   counts_.certified = true;
 
   certifiedSearch_ = std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_,
-                                                       maxRefinement_, proofAfter_);
+                                                       maxRefinement_, proofAfter_, cspaceNf1_);
   // Start and goal placed; then the potential, then the search.
   std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
   if (!found) {
@@ -251,6 +253,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   counts_.freeMoves = c.freeMoves;
   counts_.splits = c.splits;
   counts_.deepestLevel = c.deepestLevel;
+  counts_.distanceCells = c.distanceCells;
   switch (*found) {
     case SearchAnswer::Solved: {
       std::vector<ob::State*> states;

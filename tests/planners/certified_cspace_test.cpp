@@ -4,6 +4,8 @@
 // 0 and in refined cells, at the cells' interiors and on their boundaries and corners.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <deque>
 #include <optional>
 #include <random>
 
@@ -14,6 +16,7 @@
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/planners/cspace/certified_cspace.h"
+#include "mamp/planners/cspace/cspace_distance.h"
 #include "mamp/planners/potential_field.h"
 #include "mamp/planners/time_scale.h"
 
@@ -250,6 +253,63 @@ TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
   CertifiedCSpace again(workspace, grid, cache);
   again.rasterise();
   EXPECT_EQ(again.stats().layersBuilt, 1u + world.held.size());
+}
+
+// The C-space NF1's steps against a plain breadth-first search over the level-0 cells that are
+// not FULL (26 neighbours, theta wrapping), on random worlds and on grids of one and of two bit
+// words a row.
+TEST(CSpaceDistanceProperty, StepsAreBreadthFirstDistancesThroughCellsNotFull) {
+  const ob::PlannerTerminationCondition never([] { return false; });
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    const RandomWorld world = randomWorld(seed);
+    auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
+    const auto& workspace =
+        dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get())
+            ->rigidBodyWorkspace();
+    const unsigned cells = seed % 2 ? 40 : 70;
+    Se2CellGrid grid = se2CellGrid(world.geometry->scene().workspace, cells, 8);
+    CertifiedCSpace space(workspace, grid, nullptr);
+    space.rasterise();
+    std::mt19937 rng(seed);
+    CellKey goal;
+    do {
+      goal = CellKey::make(0, rng() % grid.cellsX, rng() % grid.cellsY, rng() % grid.cellsTheta);
+    } while (space.levelZeroClass(goal.x(), goal.y(), goal.t()) == CellClass::Full);
+    const CSpaceDistance distance(space, goal, never);
+    ASSERT_TRUE(distance.complete());
+
+    const auto nx = static_cast<int>(grid.cellsX), ny = static_cast<int>(grid.cellsY),
+               nt = static_cast<int>(grid.cellsTheta);
+    auto at = [&](int x, int y, int t) { return (static_cast<std::size_t>(t) * ny + y) * nx + x; };
+    std::vector<int> expected(grid.levelZeroCount(), -1);
+    std::deque<std::array<int, 3>> queue{
+        {static_cast<int>(goal.x()), static_cast<int>(goal.y()), static_cast<int>(goal.t())}};
+    expected[at(queue.front()[0], queue.front()[1], queue.front()[2])] = 0;
+    std::uint64_t reached = 1;
+    while (!queue.empty()) {
+      const auto [x, y, t] = queue.front();
+      queue.pop_front();
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dt = -1; dt <= 1; ++dt) {
+            const int xx = x + dx, yy = y + dy, tt = (t + dt + nt) % nt;
+            if (xx < 0 || xx >= nx || yy < 0 || yy >= ny || expected[at(xx, yy, tt)] >= 0) continue;
+            if (space.levelZeroClass(xx, yy, tt) == CellClass::Full) continue;
+            expected[at(xx, yy, tt)] = expected[at(x, y, t)] + 1;
+            ++reached;
+            queue.push_back({xx, yy, tt});
+          }
+    }
+    EXPECT_EQ(distance.cellsReached(), reached) << "seed " << seed;
+    for (int t = 0; t < nt; ++t)
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x) {
+          const std::uint16_t steps = distance.steps(CellKey::make(0, x, y, t));
+          const int want = expected[at(x, y, t)];
+          ASSERT_EQ(steps == CSpaceDistance::kUnreached ? -1 : static_cast<int>(steps), want)
+              << "seed " << seed << " cell " << x << " " << y << " " << t;
+        }
+  }
 }
 
 /// A valid pose of the world's body, drawn uniformly (nothing if 2000 draws all collide).

@@ -242,6 +242,31 @@ TEST(PotentialField, TheCertifiedSearchTreeHoldsEveryLeafReached) {
   EXPECT_EQ(data.numStartVertices(), 1u);
 }
 
+TEST(PotentialField, TheCSpaceNf1LeadsOutOfTheWellOfTheWorkspacePotential) {
+  // The beam's two control points can both rise past the block, so the workspace potential
+  // pulls the beam straight up into it: a well the search fills cell by cell unless, after its
+  // first proof, it follows the C-space NF1 around the block.
+  const auto q = test::makeObjectQuery("scenes/two_arm_carry.yaml", "BEAM");
+  for (const unsigned cells : {64u, 128u}) {
+    auto grid = [cells](bool nf1) {
+      return [cells, nf1](PotentialField& pf) {
+        pf.setPositionCells(cells);
+        pf.setThetaCells(cells / 2);
+        pf.setCSpaceNf1(nf1);
+      };
+    };
+    const PfRun well = runPf(q, 30.0, grid(false));
+    const PfRun nf1 = runPf(q, 30.0, grid(true));
+    ASSERT_EQ(well.status, ob::PlannerStatus::EXACT_SOLUTION) << cells;
+    ASSERT_EQ(nf1.status, ob::PlannerStatus::EXACT_SOLUTION) << cells;
+    expectValidPath(q, *well.path);
+    expectValidPath(q, *nf1.path);
+    EXPECT_EQ(well.planner->counts().distanceCells, 0u);
+    EXPECT_GT(nf1.planner->counts().distanceCells, 0u);
+    EXPECT_LT(4 * nf1.planner->counts().expanded, well.planner->counts().expanded) << cells;
+  }
+}
+
 TEST(PotentialField, EveryPathPassesTheMotionValidatorOnRandomQueries) {
   // koga1992's objects between random valid poses, others at their goals or initial poses.
   std::mt19937 rng(5);

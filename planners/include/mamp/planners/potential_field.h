@@ -110,6 +110,11 @@ class PotentialField : public ompl::base::Planner {
   bool getKeepCache() const { return keepCache_; }
   unsigned getDistanceFirst() const { return distanceFirst_; }
   unsigned getProofAfter() const { return proofAfter_; }
+  /// Certified search: once a connectivity test has found start and goal connected, order the
+  /// rest of the search by the C-space NF1 (steps to the goal through cells that are not FULL)
+  /// instead of the workspace potential, whose wells it would otherwise fill cell by cell.
+  void setCSpaceNf1(bool on) { cspaceNf1_ = on; }
+  bool getCSpaceNf1() const { return cspaceNf1_; }
 
   /// Overrides the potential `setup` would choose; it is kept across clear().
   void setPotential(GridPotentialPtr potential) { customPotential_ = std::move(potential); }
@@ -139,6 +144,7 @@ class PotentialField : public ompl::base::Planner {
     std::uint64_t cellsClassified = 0;  // cells classified one at a time (not rasterised)
     double cspaceSeconds = 0.0;         // building (or finding) the certified space
     double potentialSeconds = 0.0;      // preparing the potential
+    std::uint64_t distanceCells = 0;    // cells the C-space NF1 reached (0: not used)
   };
   const Counts& counts() const { return counts_; }
   std::uint64_t expandedCells() const { return counts_.expanded; }
@@ -185,6 +191,7 @@ class PotentialField : public ompl::base::Planner {
   GridPotentialPtr distanceFirstPotential_;
   PotentialFieldAnswer answer_ = PotentialFieldAnswer::None;
   Counts counts_;
+  bool cspaceNf1_{true};
 };
 
 }  // namespace mamp::planners
