@@ -4,13 +4,15 @@
 
 namespace mamp::planners {
 
-// The wave moves a row of bits at a time (x along the bits, rows by y and theta, as the
-// rasterised space stores them): the next wave is the current one dilated by one cell in x, then
-// spread to the nine rows around, less what is FULL or already reached.
+// Dial's algorithm with the costs 1 and 2, a row of bits at a time (x along the bits, rows by y
+// and theta, as the rasterised space stores them): the cells the current wave touches (the wave
+// dilated by one cell in x, spread to the nine rows around) join the next wave if EMPTY, the one
+// after if MIXED.
 CSpaceDistance::CSpaceDistance(const CertifiedCSpace& space, const CellKey& goal,
                                const ompl::base::PlannerTerminationCondition& ptc)
     : nx_(space.grid().cellsX), ny_(space.grid().cellsY), nt_(space.grid().cellsTheta) {
   const std::vector<std::uint64_t> passable = space.passableRows();  // [t][y][word]
+  const std::vector<std::uint64_t>& notEmpty = space.notEmptyRows();
   const std::size_t words = space.wordsPerRow();
   const std::size_t rows = std::size_t{ny_} * nt_;
   steps_.assign(std::size_t{nx_} * rows, kUnreached);
@@ -21,16 +23,33 @@ CSpaceDistance::CSpaceDistance(const CertifiedCSpace& space, const CellKey& goal
     complete_ = true;
     return;
   }
-  std::vector<std::uint64_t> reached(passable.size(), 0), front(passable.size(), 0),
-      next(passable.size(), 0), dilated(words);
-  std::vector<std::uint8_t> touched(rows, 0);
-  std::vector<std::size_t> active(1, goalRow), nextRows;
+  const std::size_t size = passable.size();
+  // `due` holds two waves' MIXED cells, this wave's and the next's, in alternating halves.
+  std::vector<std::uint64_t> reached(size, 0), front(size, 0), touchedBits(size, 0),
+      due(2 * size, 0), dilated(words);
+  std::vector<std::uint8_t> touched(rows, 0), inFront(rows, 0), dueNextRow(rows, 0);
+  std::vector<std::size_t> active(1, goalRow), touchedRows, dueNowRows, dueNextRows, nextActive;
   reached[goalRow * words + root.x() / 64] = front[goalRow * words + root.x() / 64] = goalBit;
+  inFront[goalRow] = 1;
   steps_[goalRow * nx_ + root.x()] = 0;
   reached_ = 1;
-  for (std::uint32_t wave = 1; !active.empty(); ++wave) {
+  auto enter = [&](std::size_t r, std::size_t w, std::uint64_t bits, std::uint32_t wave) {
+    reached[r * words + w] |= bits;
+    front[r * words + w] |= bits;
+    if (!inFront[r]) {
+      inFront[r] = 1;
+      nextActive.push_back(r);
+    }
+    for (; bits; bits &= bits - 1) {
+      steps_[r * nx_ + w * 64 + static_cast<std::size_t>(__builtin_ctzll(bits))] =
+          static_cast<std::uint16_t>(wave);
+      ++reached_;
+    }
+  };
+  for (std::uint32_t wave = 1; !active.empty() || !dueNowRows.empty(); ++wave) {
     if (wave == kUnreached || ptc) return;  // too far to count in two bytes, or stopped
-    nextRows.clear();
+    const std::size_t dueNow = (wave % 2) * size, dueNext = size - dueNow;
+    touchedRows.clear();
     for (const std::size_t r : active) {
       const std::uint64_t* f = &front[r * words];
       for (std::size_t w = 0; w < words; ++w) {
@@ -48,34 +67,45 @@ CSpaceDistance::CSpaceDistance(const CertifiedCSpace& space, const CellKey& goal
           const std::size_t nr = std::size_t{tt} * ny_ + static_cast<std::size_t>(yy);
           if (!touched[nr]) {
             touched[nr] = 1;
-            nextRows.push_back(nr);
+            touchedRows.push_back(nr);
           }
-          std::uint64_t* n = &next[nr * words];
-          for (std::size_t w = 0; w < words; ++w) n[w] |= dilated[w];
+          for (std::size_t w = 0; w < words; ++w) touchedBits[nr * words + w] |= dilated[w];
         }
       }
     }
-    for (const std::size_t r : active) std::fill_n(&front[r * words], words, 0);
-    active.clear();
-    for (const std::size_t r : nextRows) {
+    for (const std::size_t r : active) {
+      for (std::size_t w = 0; w < words; ++w) front[r * words + w] = 0;
+      inFront[r] = 0;
+    }
+    nextActive.clear();
+    for (const std::size_t r : touchedRows) {
       touched[r] = 0;
-      bool grew = false;
       for (std::size_t w = 0; w < words; ++w) {
         const std::size_t i = r * words + w;
-        std::uint64_t bits = next[i] & passable[i] & ~reached[i];
-        next[i] = 0;
-        if (!bits) continue;
-        grew = true;
-        reached[i] |= bits;
-        front[i] = bits;
-        for (; bits; bits &= bits - 1) {
-          const auto x = static_cast<std::size_t>(w * 64 + __builtin_ctzll(bits));
-          steps_[r * nx_ + x] = static_cast<std::uint16_t>(wave);
-          ++reached_;
+        const std::uint64_t bits = touchedBits[i] & passable[i] & ~reached[i];
+        touchedBits[i] = 0;
+        if (const std::uint64_t empty = bits & ~notEmpty[i]) enter(r, w, empty, wave);
+        if (const std::uint64_t mixed = bits & notEmpty[i]) {
+          due[dueNext + i] |= mixed;
+          if (!dueNextRow[r]) {
+            dueNextRow[r] = 1;
+            dueNextRows.push_back(r);
+          }
         }
       }
-      if (grew) active.push_back(r);
     }
+    // MIXED cells touched by the wave before: one step dearer.
+    for (const std::size_t r : dueNowRows)
+      for (std::size_t w = 0; w < words; ++w) {
+        const std::size_t i = r * words + w;
+        const std::uint64_t bits = due[dueNow + i] & ~reached[i];
+        due[dueNow + i] = 0;
+        if (bits) enter(r, w, bits, wave);
+      }
+    dueNowRows.swap(dueNextRows);
+    dueNextRows.clear();
+    for (const std::size_t r : dueNowRows) dueNextRow[r] = 0;
+    active.swap(nextActive);
   }
   complete_ = true;
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <deque>
 #include <optional>
+#include <queue>
 #include <random>
 
 #include <ompl/base/ScopedState.h>
@@ -255,10 +256,10 @@ TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
   EXPECT_EQ(again.stats().layersBuilt, 1u + world.held.size());
 }
 
-// The C-space NF1's steps against a plain breadth-first search over the level-0 cells that are
-// not FULL (26 neighbours, theta wrapping), on random worlds and on grids of one and of two bit
-// words a row.
-TEST(CSpaceDistanceProperty, StepsAreBreadthFirstDistancesThroughCellsNotFull) {
+// The C-space NF1's costs against Dijkstra's algorithm over the level-0 cells that are not FULL
+// (26 neighbours, theta wrapping; a step into an EMPTY cell costs 1, into a MIXED one 2), on
+// random worlds and on grids of one and of two bit words a row.
+TEST(CSpaceDistanceProperty, CostsAreCheapestWalksThroughCellsNotFull) {
   const ob::PlannerTerminationCondition never([] { return false; });
   for (unsigned seed = 1; seed <= 12; ++seed) {
     const RandomWorld world = randomWorld(seed);
@@ -282,24 +283,30 @@ TEST(CSpaceDistanceProperty, StepsAreBreadthFirstDistancesThroughCellsNotFull) {
                nt = static_cast<int>(grid.cellsTheta);
     auto at = [&](int x, int y, int t) { return (static_cast<std::size_t>(t) * ny + y) * nx + x; };
     std::vector<int> expected(grid.levelZeroCount(), -1);
-    std::deque<std::array<int, 3>> queue{
-        {static_cast<int>(goal.x()), static_cast<int>(goal.y()), static_cast<int>(goal.t())}};
-    expected[at(queue.front()[0], queue.front()[1], queue.front()[2])] = 0;
-    std::uint64_t reached = 1;
-    while (!queue.empty()) {
-      const auto [x, y, t] = queue.front();
-      queue.pop_front();
+    using Entry = std::pair<int, std::array<int, 3>>;  // cost, cell
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    open.push(
+        {0, {static_cast<int>(goal.x()), static_cast<int>(goal.y()), static_cast<int>(goal.t())}});
+    std::uint64_t reached = 0, mixedReached = 0;
+    while (!open.empty()) {
+      const auto [cost, cell] = open.top();
+      open.pop();
+      const auto [x, y, t] = cell;
+      if (expected[at(x, y, t)] >= 0) continue;
+      expected[at(x, y, t)] = cost;
+      ++reached;
+      mixedReached += space.levelZeroClass(x, y, t) == CellClass::Mixed;
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dt = -1; dt <= 1; ++dt) {
             const int xx = x + dx, yy = y + dy, tt = (t + dt + nt) % nt;
             if (xx < 0 || xx >= nx || yy < 0 || yy >= ny || expected[at(xx, yy, tt)] >= 0) continue;
-            if (space.levelZeroClass(xx, yy, tt) == CellClass::Full) continue;
-            expected[at(xx, yy, tt)] = expected[at(x, y, t)] + 1;
-            ++reached;
-            queue.push_back({xx, yy, tt});
+            const CellClass c = space.levelZeroClass(xx, yy, tt);
+            if (c == CellClass::Full) continue;
+            open.push({cost + (c == CellClass::Mixed ? 2 : 1), {xx, yy, tt}});
           }
     }
+    EXPECT_GT(mixedReached, 0u) << "seed " << seed;  // both costs are exercised
     EXPECT_EQ(distance.cellsReached(), reached) << "seed " << seed;
     for (int t = 0; t < nt; ++t)
       for (int y = 0; y < ny; ++y)

@@ -55,6 +55,8 @@ class CertifiedCSpace {
   bool rasterised() const { return rasterised_; }
   /// Bit rows of level-0 cells that are not FULL, [theta][y][word], x in bit order (rasterised).
   std::vector<std::uint64_t> passableRows() const;
+  /// Bit rows of level-0 cells that are not EMPTY, laid out as passableRows (rasterised).
+  const std::vector<std::uint64_t>& notEmptyRows() const { return may_; }
   std::size_t rowIndex(std::uint32_t y, std::uint32_t t) const {
     return std::size_t{t} * grid_.cellsY + y;
   }

@@ -1,9 +1,10 @@
-// The NF1 of a certified configuration space: for every level-0 cell that is not FULL, the number
-// of 26-connected steps (theta wrapping) to the goal's cell through cells that are not FULL, by a
-// breadth-first wave from the goal (Latombe's NF1, on the C-space grid instead of the workspace),
-// a row of bits at a time.
-// It has no local minima apart from MIXED cells that turn out blocked, which is what the certified
-// search needs once a well of its workspace potential has trapped it.
+// The NF1 of a certified configuration space (Latombe's NF1, on the C-space grid instead of the
+// workspace): for every level-0 cell that is not FULL, the cost of the cheapest 26-connected walk
+// (theta wrapping) from it to the goal's cell through cells that are not FULL, a step into an
+// EMPTY cell costing 1 and into a MIXED one 2. It has no local minima apart from MIXED cells that
+// turn out blocked, which is what the certified search needs once a well of its workspace
+// potential has trapped it; the dearer MIXED steps keep it off obstacle boundaries, where those
+// cells are, while an EMPTY way round is no more than twice as long.
 #pragma once
 
 #include <cstdint>
@@ -20,12 +21,12 @@ class CSpaceDistance {
   static constexpr std::uint16_t kUnreached = 0xffff;
 
   /// The wave from `goal` (a level-0 cell) over the rasterised `space`; `complete()` is false
-  /// when `ptc` stopped it or a cell lies 65534 steps or more away.
+  /// when `ptc` stopped it or a cell costs 65534 or more.
   CSpaceDistance(const CertifiedCSpace& space, const CellKey& goal,
                  const ompl::base::PlannerTerminationCondition& ptc);
 
   bool complete() const { return complete_; }
-  /// Steps to the goal of the level-0 cell holding `cell`, or kUnreached.
+  /// The cost to the goal from the level-0 cell holding `cell`, or kUnreached.
   std::uint16_t steps(const CellKey& cell) const {
     const CellKey r = cell.root();
     return steps_[(std::size_t{r.t()} * ny_ + r.y()) * nx_ + r.x()];
