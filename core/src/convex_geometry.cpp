@@ -231,7 +231,15 @@ bool someEdgeSeparates(const Polygon& edges, const Polygon& other, double margin
 
 bool separatedByEdgeNormal(const Polygon& a, const Polygon& b, double margin) {
   if (a.size() == 0 || b.size() == 0) return false;
-  return someEdgeSeparates(a, b, margin) || someEdgeSeparates(b, a, margin);
+  // A projection n . v rounds by a few ulps of |v|: far from the origin that outgrows any margin
+  // fixed in workspace units, so the gap must also clear the coordinates' own rounding.
+  double largest = 0.0;
+  for (const Polygon* p : {&a, &b})
+    for (const Vec2& v : p->vertices)
+      largest = std::max({largest, std::abs(v.x()), std::abs(v.y())});
+  if (!std::isfinite(largest)) return false;
+  const double gap = margin + 16.0 * std::numeric_limits<double>::epsilon() * largest;
+  return someEdgeSeparates(a, b, gap) || someEdgeSeparates(b, a, gap);
 }
 
 }  // namespace mamp

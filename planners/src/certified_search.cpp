@@ -6,7 +6,6 @@
 #include <limits>
 #include <optional>
 
-#include "mamp/core/math.h"
 #include "mamp/core/object_space.h"
 #include "mamp/planners/cspace/passable_connectivity.h"
 
@@ -164,37 +163,50 @@ void CertifiedSearch::push(const CellKey& cell, const CellKey& parent, bool from
     if (f & kQueued) return;
     f |= kQueued;
   }
-  double u = potentialAt(cell);
-  if (!std::isfinite(u)) {
-    // A potential may rule out a leaf next to the goal's whose straight move to the goal is free.
-    if (!tree_.touch(cell, goalLeaf_)) return;
-    u = 0.0;
-  }
+  const double u = keyOf(cell);
+  if (!std::isfinite(u)) return;
   open_.push_back({u, c == CellClass::Empty ? 0u : 1u, order_++, cell, parent, fromRoot});
   std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
 }
 
 double CertifiedSearch::potentialAt(const CellKey& cell) {
   setPose(probe_, space_.grid().centre(cell));
-  const std::size_t index = space_.grid().levelZeroIndex(cell);
-  const double u = potential_.value(index, probe_);
-  if (!distance_) return u;
+  const double u = potential_.value(space_.grid().levelZeroIndex(cell), probe_);
+  if (!distance_ || !std::isfinite(u)) return u;  // infinite: the potential rules the cell out
   const std::uint16_t steps = distance_->steps(cell);
   if (steps == CSpaceDistance::kUnreached) return std::numeric_limits<double>::infinity();
-  // Within one wave, the potential in (0, 1), increasing with it.
-  const double tie = std::isfinite(u) ? 0.5 + std::atan(u) / kPi : 0.75;
-  return steps + tie;
+  // Within one cost, the potential mapped into (0, 1), increasing with it.
+  return steps + 0.5 + 0.5 * u / (1.0 + std::abs(u));
+}
+
+double CertifiedSearch::keyOf(const CellKey& cell) {
+  const double u = potentialAt(cell);
+  if (std::isfinite(u)) return u;
+  // A potential may rule out a leaf next to the goal's whose straight move to the goal is free.
+  return tree_.touch(cell, goalLeaf_) ? 0.0 : u;
 }
 
 void CertifiedSearch::orderByCSpaceDistance(const ob::PlannerTerminationCondition& ptc) {
-  if (!cspaceNf1_ || distance_ || !trusted_ || !space_.rasterised()) return;
+  // Its memory (about 22 bits a cell while the wave runs) is not spent on giant grids.
+  constexpr std::size_t kMostCells = std::size_t{1} << 26;
+  if (!cspaceNf1_ || distanceTried_ || !trusted_ || !space_.rasterised() ||
+      space_.grid().levelZeroCount() > kMostCells)
+    return;
+  distanceTried_ = true;
   auto distance = std::make_unique<CSpaceDistance>(space_, goalLeaf_, ptc);
   if (!distance->complete()) return;
   distance_ = std::move(distance);
   counts_.distanceCells = distance_->cellsReached();
-  for (OpenEntry& e : open_) e.potential = potentialAt(e.cell);
+  // Entries are keyed again as push() would key them now, and dropped as it would drop them.
+  for (OpenEntry& e : open_) e.potential = keyOf(e.cell);
+  open_.erase(std::remove_if(open_.begin(), open_.end(),
+                             [](const OpenEntry& e) { return !std::isfinite(e.potential); }),
+              open_.end());
   std::make_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
-  for (Refused& r : refused_) r.potential = potentialAt(r.cell);
+  for (Refused& r : refused_) r.potential = keyOf(r.cell);
+  refused_.erase(std::remove_if(refused_.begin(), refused_.end(),
+                                [](const Refused& r) { return !std::isfinite(r.potential); }),
+                 refused_.end());
   std::make_heap(refused_.begin(), refused_.end(), std::greater<Refused>());
 }
 

@@ -93,9 +93,12 @@ class CertifiedSearch {
   };
 
   CellClass classOf(const CellKey& leaf);
-  /// The order of the open list: the potential, or once the C-space NF1 is built, its steps with
-  /// the potential breaking ties within a wave.
+  /// The potential, or once the C-space NF1 is built, its cost with the potential breaking ties
+  /// (infinite where either rules the cell out).
   double potentialAt(const CellKey& cell);
+  /// The open list's key of a leaf: its potential, 0 for a leaf ruled out that touches the goal's,
+  /// infinite for a leaf the search drops.
+  double keyOf(const CellKey& cell);
   /// After a connectivity test found start and goal connected: the C-space NF1 from the goal,
   /// and the open and refused leaves ordered by it (once per search).
   void orderByCSpaceDistance(const ompl::base::PlannerTerminationCondition& ptc);
@@ -123,6 +126,7 @@ class CertifiedSearch {
   std::uint64_t proofAfter_;  // a search this large without a path first asks for a proof
   bool cspaceNf1_;            // order by the C-space NF1 once a proof found no answer
   std::unique_ptr<CSpaceDistance> distance_;
+  bool distanceTried_ = false;        // built once at most, even when a limit stopped it
   std::uint64_t coarseExpanded_ = 0;  // level-0 leaves entered: the budget for eager splits
   bool constrained_;
   CellTree tree_;

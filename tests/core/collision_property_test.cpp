@@ -485,6 +485,38 @@ TEST(SeparatedByEdgeNormalProperty, NeverSeparatesTouchingPairsAndFindsConvexGap
   EXPECT_GT(convexApart, kSamples / 20);
 }
 
+// Exact contacts far from the origin: a vertex of one triangle at the exact midpoint of an edge
+// of the other (integer coordinates, so every input is exact), moved by up to 1e8. The float
+// projections round by ulps of 1e8, far above a margin fixed in workspace units; the filter must
+// still never call such a pair apart.
+TEST(SeparatedByEdgeNormalProperty, NeverSeparatesAnExactContactFarFromTheOrigin) {
+  std::mt19937 rng(20261218);
+  const int kSamples = test::budgeted(20000);
+  int contacts = 0;
+  for (int s = 0; s < kSamples; ++s) {
+    auto coordinate = [&] { return static_cast<double>(uniformInt(rng, -50, 50)); };
+    const Vec2 p(2 * coordinate(), 2 * coordinate()), q(2 * coordinate(), 2 * coordinate());
+    if (p == q) continue;
+    const Vec2 mid = 0.5 * (p + q);                    // exact: p + q is even
+    const Vec2 outward(q.y() - p.y(), p.x() - q.x());  // one side of the edge p q
+    const Vec2 apexA = mid - outward * (1 + uniformInt(rng, 0, 3));
+    const Vec2 along(q.x() - p.x(), q.y() - p.y());
+    const Vec2 b1 = mid + outward * (1 + uniformInt(rng, 0, 3)) + along * uniformInt(rng, -2, 2);
+    const Vec2 b2 = b1 + along * (1 + uniformInt(rng, 0, 2));
+    const double scale = std::pow(10.0, uniformInt(rng, 0, 8));
+    const Vec2 offset(scale * uniformInt(rng, -9, 9), scale * uniformInt(rng, -9, 9));
+    const Polygon a{{p + offset, q + offset, apexA + offset}};
+    const Polygon b{{mid + offset, b1 + offset, b2 + offset}};
+    if (exact::polygonDefect(a) || exact::polygonDefect(b)) continue;
+    ASSERT_TRUE(exact::polygonsIntersect(a, b)) << "sample " << s;
+    ++contacts;
+    EXPECT_FALSE(separatedByEdgeNormal(a, b, bandFor(100.0)))
+        << "sample " << s << ": an exact contact at offset " << offset.transpose()
+        << " is called apart";
+  }
+  EXPECT_GT(contacts, kSamples / 2);
+}
+
 // A pair found by the property test: FCL 0.7's own GJK (GST_INDEP), on the prisms the adapter
 // used to build, reported these as apart although they overlap 0.0188 deep (it stopped when a
 // support point it had dropped came back).

@@ -258,7 +258,7 @@ TEST(CertifiedCSpaceCache, LayersFoundAgainGiveTheSameClasses) {
 
 // The C-space NF1's costs against Dijkstra's algorithm over the level-0 cells that are not FULL
 // (26 neighbours, theta wrapping; a step into an EMPTY cell costs 1, into a MIXED one 2), on
-// random worlds and on grids of one and of two bit words a row.
+// random worlds and grids of one and two bit words a row, whole and partial.
 TEST(CSpaceDistanceProperty, CostsAreCheapestWalksThroughCellsNotFull) {
   const ob::PlannerTerminationCondition never([] { return false; });
   for (unsigned seed = 1; seed <= 12; ++seed) {
@@ -267,8 +267,11 @@ TEST(CSpaceDistanceProperty, CostsAreCheapestWalksThroughCellsNotFull) {
     const auto& workspace =
         dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get())
             ->rigidBodyWorkspace();
-    const unsigned cells = seed % 2 ? 40 : 70;
-    Se2CellGrid grid = se2CellGrid(world.geometry->scene().workspace, cells, 8);
+    // Rows of part of a word, of a whole word, of two words (the carry between them), of two
+    // partly; four theta cells, where the rows on either side in theta are two apart.
+    const std::array<std::pair<unsigned, unsigned>, 4> grids{{{40, 8}, {64, 4}, {70, 8}, {128, 4}}};
+    const auto [cells, thetaCells] = grids[seed % grids.size()];
+    Se2CellGrid grid = se2CellGrid(world.geometry->scene().workspace, cells, thetaCells);
     CertifiedCSpace space(workspace, grid, nullptr);
     space.rasterise();
     std::mt19937 rng(seed);

@@ -243,8 +243,8 @@ TEST(PotentialField, TheCertifiedSearchTreeHoldsEveryLeafReached) {
 }
 
 TEST(PotentialField, TheCSpaceNf1LeadsOutOfTheWellOfTheWorkspacePotential) {
-  // The beam's two control points can both rise past the block, so the workspace potential
-  // pulls the beam straight up into it: a well the search fills cell by cell unless, after its
+  // The beam's ends can both rise past the block, so the workspace potential pulls the beam
+  // straight up into it: a well the search fills cell by cell unless, after its
   // first proof, it follows the C-space NF1 around the block.
   const auto q = test::makeObjectQuery("scenes/two_arm_carry.yaml", "BEAM");
   for (const unsigned cells : {64u, 128u}) {

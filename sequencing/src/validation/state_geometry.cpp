@@ -11,6 +11,13 @@ bool moving(const std::vector<char>* mask, std::size_t i) {
   return !mask || (*mask)[i];
 }
 
+/// The separating-axis filter where it is cheaper than the exact test: its cost grows with the
+/// product of the vertex counts, Boost.Geometry's far more slowly.
+bool surelyApart(const Polygon& a, const Polygon& b, double margin) {
+  constexpr std::size_t kMostVertices = 32;
+  return a.size() + b.size() <= kMostVertices && separatedByEdgeNormal(a, b, margin);
+}
+
 void checkObjects(ValidationContext& c, double t, const CheckPoint& where, const StateView& s) {
   const Scene& scene = c.scene;
   const auto& objects = s.objects;
@@ -27,7 +34,7 @@ void checkObjects(ValidationContext& c, double t, const CheckPoint& where, const
                 });
     for (std::size_t b = 0; b < scene.obstacles.size(); ++b) {
       if (!state.box.overlaps(c.obstacleBoxes[b])) continue;
-      if (separatedByEdgeNormal(state.world, scene.obstacles[b].polygon, c.separationMargin) ||
+      if (surelyApart(state.world, scene.obstacles[b].polygon, c.separationMargin) ||
           !exact::polygonsIntersect(state.world, scene.obstacles[b].polygon))
         continue;
       c.log.add(ViolationKind::ObjectObstacleCollision, t, where,
@@ -39,7 +46,7 @@ void checkObjects(ValidationContext& c, double t, const CheckPoint& where, const
     for (std::size_t j = i + 1; j < objects.size(); ++j) {
       if (!moving(s.movingObjects, i) && !moving(s.movingObjects, j)) continue;
       if (!objects[i]->box.overlaps(objects[j]->box)) continue;
-      if (separatedByEdgeNormal(objects[i]->world, objects[j]->world, c.separationMargin) ||
+      if (surelyApart(objects[i]->world, objects[j]->world, c.separationMargin) ||
           !exact::polygonsIntersect(objects[i]->world, objects[j]->world))
         continue;
       c.log.add(ViolationKind::ObjectObjectCollision, t, where,

@@ -27,8 +27,8 @@ struct ValidationContext {
   double timeTolerance = 0.0;      // options.motionTolerance times max(1, makespan)
   double sampleStep = 0.0;    // between frames: checked states at most substepFraction * this apart
   bool densityUsable = true;  // max_step is a positive number
-  // A gap the float separating-axis filter must exceed before it spares the exact test: far above
-  // its rounding (a few ulps of the coordinates), far below any tolerance.
+  // A gap the float separating-axis filter must exceed, beyond its own rounding, before it spares
+  // the exact test: far below any tolerance.
   double separationMargin = 0.0;
   std::vector<Aabb2> obstacleBoxes;  // per obstacle
   std::vector<double> objectRadii;   // per object, around its frame origin

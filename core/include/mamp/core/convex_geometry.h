@@ -43,10 +43,11 @@ double radiusAboutOrigin(const Polygon& polygon);
 bool convexContains(const Polygon& convex, const Vec2& point, double margin = 0.0);
 
 /// True when the normal of some edge of `a` or `b` separates the two vertex sets by a gap wider
-/// than `margin`: then the closed polygons share no point. Sound for any simple polygons (each
-/// lies in its vertices' hull, whose projection is the vertices'). Two convex polygons apart
-/// always have such an axis, with a positive gap that only pairs about `margin` apart can fall
-/// under. A cheap filter before an exact intersection test.
+/// than `margin` plus the rounding of the projections (16 ulps of the largest coordinate): then
+/// the closed polygons share no point. Sound for any simple polygons (each lies in its vertices'
+/// hull, whose projection is the vertices'), wherever they lie. Two convex polygons apart always
+/// have such an axis, with a positive gap that only pairs about that close can fall under. A
+/// cheap filter before an exact intersection test.
 bool separatedByEdgeNormal(const Polygon& a, const Polygon& b, double margin);
 
 }  // namespace mamp

@@ -3,8 +3,8 @@
 // (theta wrapping) from it to the goal's cell through cells that are not FULL, a step into an
 // EMPTY cell costing 1 and into a MIXED one 2. It has no local minima apart from MIXED cells that
 // turn out blocked, which is what the certified search needs once a well of its workspace
-// potential has trapped it; the dearer MIXED steps keep it off obstacle boundaries, where those
-// cells are, while an EMPTY way round is no more than twice as long.
+// potential has trapped it. The dearer MIXED steps keep it off the obstacle boundaries, where
+// those cells are: a walk through k MIXED cells loses to an EMPTY one up to k steps longer.
 #pragma once
 
 #include <cstdint>
