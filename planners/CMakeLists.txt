@@ -4,6 +4,8 @@
 add_library(mamp_planners SHARED
   src/builtin_planners.cpp
   src/cell_tree.cpp
+  src/cell_validity.cpp
+  src/clearance_bubbles.cpp
   src/certified_cspace.cpp
   src/certified_search.cpp
   src/cspace_distance.cpp

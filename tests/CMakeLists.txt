@@ -27,6 +27,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/convex_decompositio
                             PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 mamp_add_test_suite(mamp_app_tests app mamp_import mamp_viewer PkgConfig::HTTPLIB GIF::GIF mamp_sequencing mamp_core)
 mamp_add_test_suite(mamp_planners_tests planners mamp_planners mamp_core)
+# The clearance bubbles are PotentialField's own (planners/src): tested directly, not installed.
+target_include_directories(mamp_planners_tests PRIVATE ${PROJECT_SOURCE_DIR}/planners/src)
 mamp_add_test_suite(mamp_sequencing_tests sequencing mamp_sequencing mamp_planners mamp_core)
 mamp_add_test_suite(mamp_bench_tests bench mamp_bench mamp_sequencing mamp_planners mamp_core)
 # Generated scenes through the whole planner (scripts/soak.sh runs more of them).

@@ -232,6 +232,8 @@ SuiteResults runOmplSuite(const Suite& suite, const RunOptions& options) {
         run["nf1 time REAL"] = std::to_string(c.potentialSeconds);
         run["cspace time REAL"] = std::to_string(c.cspaceSeconds);
         run["validity checks INTEGER"] = std::to_string(c.validityChecks);
+        run["cells certified INTEGER"] = std::to_string(c.cellsCertified);
+        run["motions certified INTEGER"] = std::to_string(c.motionsCertified);
         run["free moves INTEGER"] = std::to_string(c.freeMoves);
         run["split cells INTEGER"] = std::to_string(c.splits);
         run["cspace layers built INTEGER"] = std::to_string(c.layersBuilt);

@@ -1,5 +1,8 @@
 #include "mamp/core/arm_space.h"
 
+#include <algorithm>
+#include <limits>
+
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 
@@ -90,6 +93,26 @@ bool ArmValidityChecker::isValid(const ArmConfig& q) const {
 
 bool ArmValidityChecker::isValid(const ob::State* state) const {
   return isValid(armConfigOf(state));
+}
+
+double ArmValidityChecker::workspaceClearance(const ArmConfig& q) const {
+  checks_.fetch_add(1, std::memory_order_relaxed);
+  double clearance = std::numeric_limits<double>::infinity();
+  if (standing_.empty()) return clearance;
+  const ArmPose pose = forwardKinematics(geometry_->scene().arms[arm_], q);
+  for (const auto& [other, standing] : standing_)
+    clearance = std::min(clearance, geometry_->armsSeparation(arm_, pose, other, standing));
+  return clearance;
+}
+
+double ArmValidityChecker::workspaceClearance(const ob::State* state) const {
+  return workspaceClearance(armConfigOf(state));
+}
+
+std::vector<double> ArmValidityChecker::displacementPerValue() const {
+  const Arm& arm = geometry_->scene().arms[arm_];
+  return {arm.link1 + arm.link2, arm.link2,
+          0.0};  // as maxLinkDisplacement; the wrist moves no link
 }
 
 }  // namespace mamp

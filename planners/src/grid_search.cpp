@@ -9,18 +9,39 @@ namespace mamp::planners {
 namespace ob = ompl::base;
 
 GridSearch::GridSearch(const ob::SpaceInformationPtr& si, const StateGrid& grid,
-                       const GridPotential& potential, CellValidity& validity, MotionMemo* memo)
-    : si_(si), grid_(grid), potential_(potential), validity_(validity), memo_(memo) {}
+                       const GridPotential& potential, CellValidity& validity, MotionMemo* memo,
+                       ClearanceBubbles* bubbles)
+    : si_(si),
+      grid_(grid),
+      potential_(potential),
+      validity_(validity),
+      memo_(memo),
+      bubbles_(bubbles) {}
 
-bool GridSearch::motionFree(const ob::State* from, const ob::State* to, MotionMemo::Known* known) {
+bool GridSearch::motionFree(End from, End to, MotionMemo::Known* known) {
   if (known && *known != MotionMemo::Known::Unknown) {
     ++motionsRecalled_;
     return *known == MotionMemo::Known::Free;
   }
-  ++motionChecks_;
-  const bool free = si_->checkMotion(from, to);
+  bool free = true;
+  if (bubbles_ && motionSurelyFree(from, to)) {
+    ++motionsCertified_;
+  } else {
+    ++motionChecks_;
+    free = si_->checkMotion(from.state, to.state);
+  }
   if (known) *known = free ? MotionMemo::Known::Free : MotionMemo::Known::Blocked;
   return free;
+}
+
+bool GridSearch::motionSurelyFree(End from, End to) {
+  auto end = [this](End e, double& clearance) {
+    if (e.cell == StateGrid::kNoCell && std::isnan(clearance))
+      clearance = bubbles_->clearanceOf(e.state);
+    return ClearanceBubbles::End{e.state, e.cell, clearance};
+  };
+  // A move's end that is no centre is the exact start it leaves or the exact goal it enters.
+  return bubbles_->motionSurelyFree(end(from, startClearance_), end(to, goalClearance_));
 }
 
 GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal,
@@ -69,13 +90,13 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
       if (parentDirection_[cell] != 0) continue;  // reached from an earlier parent
       const std::size_t parent =
           grid_.neighbour(cell, StateGrid::opposite(static_cast<unsigned>(entry.direction - 1u)));
-      const ob::State* from = start;
+      End from{start, StateGrid::kNoCell};
       if (parent != startCell_) {
         grid_.cellCenter(parent, scratch.currentValues);
-        from = scratch.current;
+        from = {scratch.current, parent};
       }
       grid_.cellCenter(cell, scratch.nextValues);
-      if (!motionFree(from, scratch.next,
+      if (!motionFree(from, {scratch.next, cell},
                       memo_ ? &memo_->into(cell, entry.direction - 1u) : nullptr))
         continue;
       parentDirection_[cell] = entry.direction;
@@ -83,13 +104,13 @@ GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal
     }
     if (expanded_ == maxExpansions) return Answer::ExpansionLimit;
     ++expanded_;
-    const ob::State* current = start;
+    End current{start, StateGrid::kNoCell};
     if (cell != startCell_) {
       grid_.cellCenter(cell, scratch.currentValues);
-      current = scratch.current;
+      current = {scratch.current, cell};
     }
     if (grid_.adjacentOrSame(cell, goalCell)) {
-      if (motionFree(current, goal, memo_ ? &memo_->toGoal(cell) : nullptr)) {
+      if (motionFree(current, {goal, StateGrid::kNoCell}, memo_ ? &memo_->toGoal(cell) : nullptr)) {
         for (std::size_t c = cell; c != startCell_;
              c = grid_.neighbour(c, StateGrid::opposite(parentDirection_[c] - 1u)))
           pathCells_.push_back(c);

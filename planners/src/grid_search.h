@@ -13,6 +13,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "clearance_bubbles.h"
 #include "mamp/planners/cell_validity.h"
 #include "mamp/planners/grid_potential.h"
 
@@ -40,9 +41,11 @@ class GridSearch {
  public:
   enum class Answer { Solved, Exhausted, TimeLimit, ExpansionLimit };
 
-  /// `memo`, if given, must outlive the search and belong to the same grid, start and goal.
+  /// `memo`, if given, must outlive the search and belong to the same grid, start and goal;
+  /// `bubbles`, if given, must outlive it too: moves inside them are not checked.
   GridSearch(const ompl::base::SpaceInformationPtr& si, const StateGrid& grid,
-             const GridPotential& potential, CellValidity& validity, MotionMemo* memo = nullptr);
+             const GridPotential& potential, CellValidity& validity, MotionMemo* memo = nullptr,
+             ClearanceBubbles* bubbles = nullptr);
 
   /// Gives up with ExpansionLimit after `maxExpansions` cells.
   Answer run(const ompl::base::State* start, const ompl::base::State* goal,
@@ -61,11 +64,19 @@ class GridSearch {
   std::uint64_t motionChecks() const { return motionChecks_; }
   /// Moves the memo already knew (not checked again).
   std::uint64_t motionsRecalled() const { return motionsRecalled_; }
+  /// Moves inside clearance bubbles (not checked).
+  std::uint64_t motionsCertified() const { return motionsCertified_; }
 
  private:
-  /// checkMotion through the memo (`known` is its slot for this move, or nullptr).
-  bool motionFree(const ompl::base::State* from, const ompl::base::State* to,
-                  MotionMemo::Known* known);
+  /// One end of a move: a cell's centre, or the exact start or goal (cell kNoCell).
+  struct End {
+    const ompl::base::State* state;
+    std::size_t cell;
+  };
+  /// checkMotion through the memo (`known` is its slot for this move, or nullptr) and the
+  /// bubbles.
+  bool motionFree(End from, End to, MotionMemo::Known* known);
+  bool motionSurelyFree(End from, End to);
 
   struct OpenCell {
     double potential;
@@ -82,10 +93,15 @@ class GridSearch {
   const GridPotential& potential_;
   CellValidity& validity_;
   MotionMemo* memo_;
+  ClearanceBubbles* bubbles_;
+  // The clearances of the exact start and goal (NaN until asked).
+  double startClearance_ = std::numeric_limits<double>::quiet_NaN();
+  double goalClearance_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::uint8_t> parentDirection_;
   std::vector<std::size_t> pathCells_;
   std::size_t startCell_ = StateGrid::kNoCell;
-  std::uint64_t expanded_ = 0, reached_ = 0, motionChecks_ = 0, motionsRecalled_ = 0, pops_ = 0;
+  std::uint64_t expanded_ = 0, reached_ = 0, motionChecks_ = 0, motionsRecalled_ = 0,
+                motionsCertified_ = 0, pops_ = 0;
 };
 
 }  // namespace mamp::planners

@@ -12,6 +12,7 @@
 #include <ompl/util/Exception.h>
 
 #include "certified_search.h"
+#include "clearance_bubbles.h"
 #include "grid_search.h"
 #include "mamp/core/ignored_values.h"
 #include "mamp/core/object_space.h"
@@ -64,6 +65,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                          &PotentialField::getProofAfter, "0:1:1000000000");
   declareParam<bool>("cspace_nf1", this, &PotentialField::setCSpaceNf1,
                      &PotentialField::getCSpaceNf1, "0,1");
+  declareParam<bool>("clearance_bubbles", this, &PotentialField::setClearanceBubbles,
+                     &PotentialField::getClearanceBubbles, "0,1");
 
   addPlannerProgressProperty("expanded cells INTEGER",
                              [this] { return std::to_string(counts_.expanded); });
@@ -136,6 +139,7 @@ void PotentialField::clear() {
   certifiedSearch_.reset();
   gridSearch_.reset();
   validity_.reset();
+  bubbles_.reset();
   counts_ = Counts{};
   answer_ = PotentialFieldAnswer::None;
   potential_.reset();
@@ -196,6 +200,7 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   certifiedSearch_.reset();
   gridSearch_.reset();
   validity_.reset();
+  bubbles_.reset();
   counts_ = Counts{};
   answer_ = PotentialFieldAnswer::None;
   if (directConnection_) {
@@ -284,12 +289,16 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
 ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::State* goal,
                                               const ob::PlannerTerminationCondition& ptc) {
   validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
+  bubbles_ = clearanceBubbles_ ? ClearanceBubbles::forGrid(*grid_, *si_, start) : nullptr;
+  validity_->useBubbles(bubbles_.get());
   auto tally = [this] {
     counts_.expanded += gridSearch_->expanded();
     counts_.reached += gridSearch_->reached();
     counts_.validityChecks = validity_->checks();
+    counts_.cellsCertified = validity_->certified();
     counts_.motionChecks += gridSearch_->motionChecks();
     counts_.motionsRecalled += gridSearch_->motionsRecalled();
+    counts_.motionsCertified += gridSearch_->motionsCertified();
   };
   // A grid NF1 pays cell checks of its own for the distances it works out. Most transits need a
   // few dozen cells, so the state-space distance goes first, and the NF1 is only used when that
@@ -301,8 +310,8 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
     memo = std::make_unique<MotionMemo>(grid_->cellCount(), grid_->directionCount());
     distanceFirstPotential_ = std::make_shared<DistancePotential>();
     distanceFirstPotential_->prepare(*grid_, si_, *validity_, goal, ptc);
-    gridSearch_ =
-        std::make_unique<GridSearch>(si_, *grid_, *distanceFirstPotential_, *validity_, memo.get());
+    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *distanceFirstPotential_, *validity_,
+                                               memo.get(), bubbles_.get());
     const GridSearch::Answer quick = gridSearch_->run(start, goal, ptc, distanceFirst_);
     tally();
     if (quick == GridSearch::Answer::TimeLimit) {
@@ -322,7 +331,8 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
       answer_ = PotentialFieldAnswer::NotFoundAtResolution;
       return ob::PlannerStatus::TIMEOUT;
     }
-    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_, memo.get());
+    gridSearch_ = std::make_unique<GridSearch>(si_, *grid_, *potential_, *validity_, memo.get(),
+                                               bubbles_.get());
     const GridSearch::Answer found = gridSearch_->run(start, goal, ptc);
     tally();
     // grid_nf1 works its distances out during the search: that time is the potential's too.

@@ -13,6 +13,7 @@
 
 #include "mamp/core/ignored_values.h"
 #include "mamp/core/scene_geometry.h"
+#include "mamp/core/workspace_clearance.h"
 
 namespace mamp {
 
@@ -30,7 +31,9 @@ class ArmStateSpace : public ompl::base::CompoundStateSpace {
 ArmConfig armConfigOf(const ompl::base::State* state);
 void setArmConfig(ompl::base::State* state, const ArmConfig& q);
 
-class ArmValidityChecker : public ompl::base::StateValidityChecker, public IgnoredValues {
+class ArmValidityChecker : public ompl::base::StateValidityChecker,
+                           public IgnoredValues,
+                           public WorkspaceClearance {
  public:
   /// `arms` holds one configuration per scene arm; all but `arm` stay there.
   ArmValidityChecker(ompl::base::SpaceInformation* si, SceneGeometryPtr geometry, int arm,
@@ -41,6 +44,11 @@ class ArmValidityChecker : public ompl::base::StateValidityChecker, public Ignor
   bool isValid(const ArmConfig& q) const;
   /// The wrist joint q3 moves no link: arm-arm validity ignores it.
   std::vector<bool> ignoredValues() const override { return {false, false, true}; }
+  /// The smallest separation of this arm's links (grown as isValid grows them) from the other
+  /// arms'. Links move as maxLinkDisplacement bounds: (l1 + l2) per radian of q1, l2 of q2.
+  double workspaceClearance(const ompl::base::State* state) const override;
+  double workspaceClearance(const ArmConfig& q) const;
+  std::vector<double> displacementPerValue() const override;
 
   int arm() const { return arm_; }
   const std::vector<ArmConfig>& arms() const { return arms_; }

@@ -45,6 +45,7 @@ class CSpaceCache;
 class CertifiedCSpace;
 class CertifiedSearch;
 class CellValidity;
+class ClearanceBubbles;
 class GridSearch;
 
 /// What the last solve concluded.
@@ -115,6 +116,11 @@ class PotentialField : public ompl::base::Planner {
   /// instead of the workspace potential, whose wells it would otherwise fill cell by cell.
   void setCSpaceNf1(bool on) { cspaceNf1_ = on; }
   bool getCSpaceNf1() const { return cspaceNf1_; }
+  /// Grid search, when the checker gives a workspace clearance (arm spaces): one clearance
+  /// certifies the cells and the moves inside its free bubble, which then need no check. The
+  /// same answers and paths as checking each of them.
+  void setClearanceBubbles(bool on) { clearanceBubbles_ = on; }
+  bool getClearanceBubbles() const { return clearanceBubbles_; }
 
   /// Overrides the potential `setup` would choose; it is kept across clear().
   void setPotential(GridPotentialPtr potential) { customPotential_ = std::move(potential); }
@@ -141,10 +147,12 @@ class PotentialField : public ompl::base::Planner {
     bool timeLimit = false;             // stopped by the termination condition
     std::uint64_t fullCells = 0, emptyCells = 0, mixedCells = 0;  // level-0 classes
     unsigned layersBuilt = 0, layersReused = 0;                   // C-space layers
-    std::uint64_t cellsClassified = 0;  // cells classified one at a time (not rasterised)
-    double cspaceSeconds = 0.0;         // building (or finding) the certified space
-    double potentialSeconds = 0.0;      // preparing the potential
-    std::uint64_t distanceCells = 0;    // cells the C-space NF1 reached (0: not used)
+    std::uint64_t cellsClassified = 0;   // cells classified one at a time (not rasterised)
+    double cspaceSeconds = 0.0;          // building (or finding) the certified space
+    double potentialSeconds = 0.0;       // preparing the potential
+    std::uint64_t distanceCells = 0;     // cells the C-space NF1 reached (0: not used)
+    std::uint64_t cellsCertified = 0;    // cells valid inside a clearance bubble, unchecked
+    std::uint64_t motionsCertified = 0;  // moves free inside clearance bubbles, unchecked
   };
   const Counts& counts() const { return counts_; }
   std::uint64_t expandedCells() const { return counts_.expanded; }
@@ -192,6 +200,9 @@ class PotentialField : public ompl::base::Planner {
   PotentialFieldAnswer answer_ = PotentialFieldAnswer::None;
   Counts counts_;
   bool cspaceNf1_{true};
+  bool clearanceBubbles_{true};
+  // The last grid solve's bubbles (validity_ and gridSearch_ point into them).
+  std::unique_ptr<ClearanceBubbles> bubbles_;
 };
 
 }  // namespace mamp::planners

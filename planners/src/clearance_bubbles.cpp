@@ -1,0 +1,144 @@
+#include "clearance_bubbles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace mamp::planners {
+
+namespace ob = ompl::base;
+
+std::unique_ptr<ClearanceBubbles> ClearanceBubbles::forGrid(const StateGrid& grid,
+                                                            const ob::SpaceInformation& si,
+                                                            const ob::State* reference) {
+  const auto* clearance =
+      dynamic_cast<const WorkspaceClearance*>(si.getStateValidityChecker().get());
+  if (!clearance) return nullptr;
+  std::vector<double> weights = clearance->displacementPerValue();
+  std::vector<bool> onAxis(weights.size(), false);
+  for (const GridAxis& axis : grid.axes()) {
+    if (axis.value >= weights.size()) return nullptr;
+    onAxis[axis.value] = true;
+  }
+  for (std::size_t v = 0; v < weights.size(); ++v)
+    if (!onAxis[v] && weights[v] != 0.0) return nullptr;
+  return std::make_unique<ClearanceBubbles>(grid, si, *clearance, reference);
+}
+
+ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInformation& si,
+                                   const WorkspaceClearance& clearance, const ob::State* reference)
+    : grid_(grid),
+      si_(si),
+      clearance_(clearance),
+      bound_(grid.cellCount(), 0.0),
+      exact_(grid.cellCount(), 0),
+      probe_(si.cloneState(reference)),
+      probeValues_(grid.valueAddresses(probe_)) {
+  const std::vector<double> weights = clearance.displacementPerValue();
+  double extent = 1.0;
+  for (const GridAxis& axis : grid.axes()) {
+    const double weight = std::abs(weights[axis.value]);
+    valueWeight_.push_back(weight);
+    stepCost_.push_back(weight * axis.cellWidth());
+    extent += weight * (axis.high - axis.low);
+  }
+  // Centres and their differences are rounded to a few ulps of the extent; the clearance too.
+  margin_ = 1e-9 * extent;
+}
+
+ClearanceBubbles::~ClearanceBubbles() {
+  si_.freeState(probe_);
+}
+
+ClearanceBubbles::Verdict ClearanceBubbles::classify(std::size_t cell) {
+  grid_.cellCenter(cell, probeValues_);
+  const double clearance = clearance_.workspaceClearance(probe_);
+  ++clearances_;
+  exact_[cell] = 1;
+  if (clearance > margin_) {
+    spread(cell, 0, clearance - margin_);
+    return Verdict::Valid;
+  }
+  return clearance < -margin_ ? Verdict::Invalid : Verdict::Undecided;
+}
+
+void ClearanceBubbles::spread(std::size_t cell, unsigned axis, double left) {
+  if (axis == grid_.dimension()) {
+    bound_[cell] = std::max(bound_[cell], left);
+    return;
+  }
+  const GridAxis& a = grid_.axes()[axis];
+  const long n = static_cast<long>(a.cells);
+  const long home = static_cast<long>(grid_.coordinate(cell, axis));
+  const double cost = stepCost_[axis];
+  // Steps k with left - k * cost > 0 (all of them when a step moves nothing).
+  const double ratio = cost > 0.0 ? left / cost : HUGE_VAL;
+  const long reach = ratio < static_cast<double>(n) ? static_cast<long>(std::ceil(ratio)) - 1 : n;
+  auto visit = [&](long coordinate, long steps) {
+    const double rest = left - static_cast<double>(steps) * cost;
+    if (rest > 0.0 || cost == 0.0)
+      spread(grid_.withCoordinate(cell, axis, static_cast<unsigned>(coordinate)), axis + 1, rest);
+  };
+  if (a.wraps && 2 * reach + 1 >= n) {
+    for (long c = 0; c < n; ++c) {
+      const long d = std::labs(c - home);
+      visit(c, std::min(d, n - d));
+    }
+  } else if (a.wraps) {
+    for (long k = -reach; k <= reach; ++k) visit(((home + k) % n + n) % n, std::labs(k));
+  } else {
+    for (long c = std::max(0L, home - reach); c <= std::min(n - 1, home + reach); ++c)
+      visit(c, std::labs(c - home));
+  }
+}
+
+double ClearanceBubbles::exactBound(std::size_t cell) {
+  if (!exact_[cell]) classify(cell);
+  return bound_[cell];
+}
+
+double ClearanceBubbles::displacement(std::size_t a, std::size_t b) const {
+  double d = 0.0;
+  for (unsigned axis = 0; axis < grid_.dimension(); ++axis) {
+    const unsigned ca = grid_.coordinate(a, axis), cb = grid_.coordinate(b, axis);
+    unsigned steps = ca > cb ? ca - cb : cb - ca;
+    if (grid_.axes()[axis].wraps) steps = std::min(steps, grid_.axes()[axis].cells - steps);
+    d += steps * stepCost_[axis];
+  }
+  return d;
+}
+
+double ClearanceBubbles::displacement(const ob::State* a, const ob::State* b) const {
+  si_.getStateSpace()->copyToReals(realsA_, a);
+  si_.getStateSpace()->copyToReals(realsB_, b);
+  double d = 0.0;
+  for (unsigned axis = 0; axis < grid_.dimension(); ++axis) {
+    const GridAxis& g = grid_.axes()[axis];
+    double change = std::abs(realsA_[g.value] - realsB_[g.value]);
+    if (g.wraps) change = std::min(change, std::abs((g.high - g.low) - change));
+    d += change * valueWeight_[axis];
+  }
+  return d;
+}
+
+double ClearanceBubbles::clearanceOf(const ob::State* state) {
+  ++clearances_;
+  return clearance_.workspaceClearance(state) - margin_;
+}
+
+bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b) {
+  // A point a fraction t along the motion is within t * D of its place at a and (1 - t) * D of
+  // its place at b: one of the two bubbles holds it for every t when the bounds add up past D
+  // (whatever their signs).
+  constexpr std::size_t kNoCell = StateGrid::kNoCell;
+  const double d = a.cell != kNoCell && b.cell != kNoCell ? displacement(a.cell, b.cell)
+                                                          : displacement(a.state, b.state);
+  auto known = [&](const End& e) { return e.cell == kNoCell ? e.clearance : bound_[e.cell]; };
+  if (known(a) + known(b) > d) return true;
+  auto refinable = [&](const End& e) { return e.cell != kNoCell && !exact_[e.cell]; };
+  if (!refinable(a) && !refinable(b)) return false;
+  auto refined = [&](const End& e) { return e.cell == kNoCell ? e.clearance : exactBound(e.cell); };
+  return refined(a) + refined(b) > d;
+}
+
+}  // namespace mamp::planners

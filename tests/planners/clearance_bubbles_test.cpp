@@ -1,0 +1,185 @@
+// PotentialField's clearance bubbles on arm grids, in generated scenes with the other arms at
+// random configurations: the cells they call valid are those isValid calls valid, every move they
+// certify passes the motion validator and a far denser check, and pf finds the same paths with
+// them as without, with fewer checks.
+#include "clearance_bubbles.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "mamp/core/arm_space.h"
+#include "mamp/core/planning_spaces.h"
+#include "mamp/core/scene_generator.h"
+#include "mamp/planners/cell_validity.h"
+#include "mamp/planners/potential_field.h"
+
+namespace mamp::planners {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+/// Arm 0 of a generated scene (2 to 4 arms) with the others at random configurations.
+ob::SpaceInformationPtr randomArmSpace(std::uint64_t seed, std::mt19937& random) {
+  SceneGeneratorOptions options;
+  options.seed = seed;
+  options.arms = 2 + static_cast<int>(seed % 3);
+  options.objects = 2;
+  const GeneratedScene generated = generateScene(options);
+  EXPECT_TRUE(generated.scene) << generated.failure;
+  auto geometry = std::make_shared<SceneGeometry>(*generated.scene);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::vector<ArmConfig> arms = geometry->restConfigs();
+  for (std::size_t b = 1; b < arms.size(); ++b) arms[b] = {angle(random), angle(random), 0.0};
+  return makeArmSpaceInformation(geometry, 0, arms, {});
+}
+
+StateGrid armGrid(const ob::SpaceInformationPtr& si, unsigned cells) {
+  GridResolution resolution;
+  resolution.jointCells = cells;
+  return StateGrid(si->getStateSpace(), resolution, {false, false, true});  // as pf: no wrist
+}
+
+/// The motion sampled 400 times: far denser than the validator's collision step.
+bool denselyFree(const ob::SpaceInformationPtr& si, const ob::State* a, const ob::State* b) {
+  ob::ScopedState<> probe(si);
+  for (int i = 0; i <= 400; ++i) {
+    si->getStateSpace()->interpolate(a, b, i / 400.0, probe.get());
+    if (!si->isValid(probe.get())) return false;
+  }
+  return true;
+}
+
+TEST(ClearanceBubblesProperty, CellsAreValidExactlyWhenIsValidSaysSo) {
+  std::mt19937 random(11);
+  std::uint64_t certified = 0, checks = 0, cells = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const auto si = randomArmSpace(seed, random);
+    const StateGrid grid = armGrid(si, 48);
+    ob::ScopedState<> reference(si), centre(si);
+    setArmConfig(reference.get(), {0.0, 0.0, 0.7});
+    const auto bubbles = ClearanceBubbles::forGrid(grid, *si, reference.get());
+    ASSERT_TRUE(bubbles) << "the arm checker gives a clearance";
+    CellValidity validity(grid, *si, reference.get());
+    validity.useBubbles(bubbles.get());
+    std::vector<std::size_t> order(grid.cellCount());
+    for (std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+    std::shuffle(order.begin(), order.end(), random);
+    centre = reference;
+    for (const std::size_t cell : order) {
+      grid.cellCenter(cell, centre.get());
+      ASSERT_EQ(validity.valid(cell), si->isValid(centre.get())) << "seed " << seed;
+    }
+    certified += validity.certified();
+    checks += validity.checks();
+    cells += grid.cellCount();
+  }
+  // Most cells come from another's bubble; without that this test would check nothing new.
+  EXPECT_GT(certified, cells / 2);
+  EXPECT_LT(checks, cells / 2);
+}
+
+TEST(ClearanceBubblesProperty, MovesItCertifiesPassTheMotionValidatorAndADenserCheck) {
+  std::mt19937 random(12);
+  int certified = 0, refused = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const auto si = randomArmSpace(seed, random);
+    const StateGrid grid = armGrid(si, 48);
+    ob::ScopedState<> reference(si), a(si), b(si), exact(si);
+    setArmConfig(reference.get(), {0.0, 0.0, -0.4});
+    const auto bubbles = ClearanceBubbles::forGrid(grid, *si, reference.get());
+    ASSERT_TRUE(bubbles);
+    CellValidity validity(grid, *si, reference.get());
+    validity.useBubbles(bubbles.get());
+    std::uniform_int_distribution<std::size_t> anyCell(0, grid.cellCount() - 1);
+    std::uniform_int_distribution<int> steps(1, 6);
+    std::uniform_real_distribution<double> angle(-kPi, kPi);
+    for (int i = 0; i < 400; ++i) {
+      // A cell and another up to 6 steps away (through wrapping axes), both valid.
+      const std::size_t from = anyCell(random);
+      std::size_t to = from;
+      for (int s = steps(random); s > 0; --s) {
+        const std::size_t next = grid.neighbour(to, random() % grid.directionCount());
+        if (next != StateGrid::kNoCell) to = next;
+      }
+      if (!validity.valid(from) || !validity.valid(to)) continue;
+      a = reference;
+      b = reference;
+      grid.cellCenter(from, a.get());
+      grid.cellCenter(to, b.get());
+      if (bubbles->motionSurelyFree({a.get(), from}, {b.get(), to})) {
+        ++certified;
+        ASSERT_TRUE(si->checkMotion(a.get(), b.get())) << "seed " << seed;
+        ASSERT_TRUE(denselyFree(si, a.get(), b.get())) << "seed " << seed;
+      } else {
+        ++refused;
+      }
+      // From a state that is no centre (as the exact start is) to the cell's centre.
+      setArmConfig(exact.get(), {angle(random), angle(random), angle(random)});
+      if (!si->isValid(exact.get())) continue;
+      const double clearance = bubbles->clearanceOf(exact.get());
+      if (bubbles->motionSurelyFree({exact.get(), StateGrid::kNoCell, clearance}, {b.get(), to})) {
+        ++certified;
+        ASSERT_TRUE(si->checkMotion(exact.get(), b.get())) << "seed " << seed;
+        ASSERT_TRUE(denselyFree(si, exact.get(), b.get())) << "seed " << seed;
+      }
+    }
+  }
+  EXPECT_GT(certified, 1000);
+  EXPECT_GT(refused, 50) << "no move near the other arms was tried";
+}
+
+TEST(ClearanceBubblesProperty, PotentialFieldFindsTheSamePathsWithFewerChecks) {
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  int solved = 0;
+  std::uint64_t checksWith = 0, checksWithout = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const auto si = randomArmSpace(seed, random);
+    ob::ScopedState<> start(si), goal(si);
+    do setArmConfig(start.get(), {angle(random), angle(random), angle(random)});
+    while (!si->isValid(start.get()));
+    do setArmConfig(goal.get(), {angle(random), angle(random), angle(random)});
+    while (!si->isValid(goal.get()));
+    std::vector<std::vector<double>> paths[2];
+    ob::PlannerStatus::StatusType status[2];
+    for (const bool bubbles : {true, false}) {
+      auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+      pdef->setStartAndGoalStates(start.get(), goal.get());
+      PotentialField pf(si);
+      pf.setProblemDefinition(pdef);
+      pf.setDirectConnection(false);
+      pf.setClearanceBubbles(bubbles);
+      pf.setup();
+      status[bubbles] = pf.solve(ob::timedPlannerTerminationCondition(30.0));
+      const auto& c = pf.counts();
+      (bubbles ? checksWith : checksWithout) += c.validityChecks + c.motionChecks;
+      if (!bubbles) {
+        EXPECT_EQ(c.cellsCertified + c.motionsCertified, 0u);
+      }
+      if (status[bubbles] != ob::PlannerStatus::EXACT_SOLUTION) continue;
+      auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+      for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+        std::vector<double> reals;
+        si->getStateSpace()->copyToReals(reals, path.getState(i));
+        paths[bubbles].push_back(reals);
+        if (i > 0) {
+          ASSERT_TRUE(si->checkMotion(path.getState(i - 1), path.getState(i)))
+              << "seed " << seed << ", segment " << i;
+        }
+      }
+    }
+    ASSERT_EQ(status[0], status[1]) << "seed " << seed;
+    EXPECT_EQ(paths[0], paths[1]) << "seed " << seed;
+    solved += status[1] == ob::PlannerStatus::EXACT_SOLUTION;
+  }
+  EXPECT_GT(solved, 20);
+  EXPECT_LT(checksWith, checksWithout / 2);
+}
+
+}  // namespace
+}  // namespace mamp::planners
