@@ -87,10 +87,11 @@ void BM_Nf1Field(benchmark::State& state) {
       transformPoint(goal, WorkspaceNf1Potential::chooseControlPoints(workspace.body).front());
   for (auto _ : state) {
     Nf1Field field(bitmap, seed);
-    benchmark::DoNotOptimize(field.values().data());
+    benchmark::DoNotOptimize(field);
   }
   const Nf1Field field(bitmap, seed);
-  const auto reached = std::count_if(field.values().begin(), field.values().end(),
+  const std::vector<std::uint32_t> values = field.values();
+  const auto reached = std::count_if(values.begin(), values.end(),
                                      [](std::uint32_t v) { return v != Nf1Field::kUnreached; });
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(cellCount(bitmap)));
   state.counters["cells"] = cellCount(bitmap);

@@ -32,14 +32,20 @@ OccupancyBitmap::OccupancyBitmap(const Aabb2& area, int cellsX, int cellsY)
       cellHeight_(area.height() / cellsY),
       cells_(static_cast<std::size_t>(cellsX) * static_cast<std::size_t>(cellsY), 0) {}
 
-std::optional<int> OccupancyBitmap::cellIndexOf(const Vec2& point) const {
+std::optional<std::pair<int, int>> OccupancyBitmap::cellOf(const Vec2& point) const {
   // Tested as doubles: a point far outside (or NaN) has no int cell index.
   if (!area_.contains(point)) return std::nullopt;
   // Points exactly on the far edge belong to the last cell.
   const double i = std::floor((point.x() - area_.min.x()) / cellWidth_);
   const double j = std::floor((point.y() - area_.min.y()) / cellHeight_);
-  return index(static_cast<int>(std::clamp(i, 0.0, width_ - 1.0)),
-               static_cast<int>(std::clamp(j, 0.0, height_ - 1.0)));
+  return std::pair{static_cast<int>(std::clamp(i, 0.0, width_ - 1.0)),
+                   static_cast<int>(std::clamp(j, 0.0, height_ - 1.0))};
+}
+
+std::optional<int> OccupancyBitmap::cellIndexOf(const Vec2& point) const {
+  const auto cell = cellOf(point);
+  if (!cell) return std::nullopt;
+  return index(cell->first, cell->second);
 }
 
 Vec2 OccupancyBitmap::cellCenter(int i, int j) const {

@@ -126,6 +126,7 @@ bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformation
                                     const ob::State* goal, const ob::PlannerTerminationCondition&) {
   const Pose2 goalPose = poseOf(goal);
   fields_.clear();
+  fields_.reserve(controlPoints_.size());
   unreachedPenalty_.clear();
   for (std::size_t i = 0; i < controlPoints_.size(); ++i) {
     const OccupancyBitmap& bitmap = i == 2 ? *grownBitmap_ : bitmap_;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "mamp/core/polygon.h"
@@ -26,6 +27,8 @@ class OccupancyBitmap {
   void block(int i, int j) { cells_[index(i, j)] = 1; }
   /// The cell containing `point`, or nothing outside the area.
   std::optional<int> cellIndexOf(const Vec2& point) const;
+  /// The same cell as its column and row.
+  std::optional<std::pair<int, int>> cellOf(const Vec2& point) const;
   Vec2 cellCenter(int i, int j) const;
   std::size_t blockedCount() const;
 

@@ -22,15 +22,22 @@ class Nf1Field {
   /// Distance in cells at the cell containing `point`; kUnreached outside the bitmap, in a
   /// blocked cell or in a region the goal cannot reach.
   std::uint32_t at(const Vec2& point) const {
-    const auto cell = bitmap_->cellIndexOf(point);
-    return cell ? values_[*cell] : kUnreached;
+    const auto cell = bitmap_->cellOf(point);
+    if (!cell) return kUnreached;
+    const std::uint32_t v =
+        framed_[static_cast<std::size_t>(cell->second + 1) * stride_ + cell->first + 1];
+    return v >= kBlocked ? kUnreached : v;
   }
   std::uint32_t maxReached() const { return maxReached_; }
-  const std::vector<std::uint32_t>& values() const { return values_; }
+  /// Every cell's distance, row by row (as at() gives them).
+  std::vector<std::uint32_t> values() const;
 
  private:
+  static constexpr std::uint32_t kBlocked = kUnreached - 1;
   const OccupancyBitmap* bitmap_;
-  std::vector<std::uint32_t> values_;
+  // The bitmap framed by blocked cells (the wave needs no bounds test), blocked cells kBlocked.
+  std::size_t stride_;
+  std::vector<std::uint32_t> framed_;
   std::uint32_t maxReached_ = 0;
 };
 
