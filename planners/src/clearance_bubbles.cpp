@@ -33,6 +33,7 @@ ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInforma
       bound_(grid.cellCount(), 0.0),
       exact_(grid.cellCount(), 0),
       probe_(si.cloneState(reference)),
+      along_(si.cloneState(reference)),
       probeValues_(grid.valueAddresses(probe_)) {
   const std::vector<double> weights = clearance.displacementPerValue();
   double extent = 1.0;
@@ -126,7 +127,7 @@ double ClearanceBubbles::clearanceOf(const ob::State* state) {
   return clearance_.workspaceClearance(state) - margin_;
 }
 
-bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b) {
+bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b, unsigned halvings) {
   // A point a fraction t along the motion is within t * D of its place at a and (1 - t) * D of
   // its place at b: one of the two bubbles holds it for every t when the bounds add up past D
   // (whatever their signs).
@@ -135,10 +136,40 @@ bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b) {
                                                           : displacement(a.state, b.state);
   auto known = [&](const End& e) { return e.cell == kNoCell ? e.clearance : bound_[e.cell]; };
   if (known(a) + known(b) > d) return true;
-  auto refinable = [&](const End& e) { return e.cell != kNoCell && !exact_[e.cell]; };
-  if (!refinable(a) && !refinable(b)) return false;
-  auto refined = [&](const End& e) { return e.cell == kNoCell ? e.clearance : exactBound(e.cell); };
-  return refined(a) + refined(b) > d;
+  auto exact = [&](const End& e) { return e.cell == kNoCell ? e.clearance : exactBound(e.cell); };
+  const double ca = exact(a), cb = exact(b);
+  return halvedCover(a.state, ca, b.state, cb, d, halvings);
+}
+
+bool ClearanceBubbles::motionSurelyFree(const ob::State* a, const ob::State* b, unsigned halvings) {
+  const double ca = clearanceOf(a);
+  if (!(ca > 0.0)) return false;
+  return halvedCover(a, ca, b, clearanceOf(b), displacement(a, b), halvings);
+}
+
+bool ClearanceBubbles::halvedCover(const ob::State* a, double ca, const ob::State* b, double cb,
+                                   double d, unsigned halvings) {
+  // The motion's points at fractions t0 < t < t1 are within (t - t0) D and (t1 - t) D of their
+  // places at t0 and t1: a piece is covered when its ends' bounds add up past its own share of
+  // D. Pieces are taken from the start on, so a blocked motion shows its first contact early.
+  struct Piece {
+    double t0, t1, c0, c1;
+  };
+  std::vector<Piece> pieces{{0.0, 1.0, ca, cb}};
+  while (!pieces.empty()) {
+    const Piece p = pieces.back();
+    pieces.pop_back();
+    if (p.c0 + p.c1 > (p.t1 - p.t0) * d) continue;
+    if (halvings == 0) return false;
+    --halvings;
+    const double t = 0.5 * (p.t0 + p.t1);
+    si_.getStateSpace()->interpolate(a, b, t, along_);
+    const double c = clearanceOf(along_);
+    if (!(c > 0.0)) return false;  // in contact or nearly: for the checker to say
+    pieces.push_back({t, p.t1, c, p.c1});
+    pieces.push_back({p.t0, t, p.c0, c});
+  }
+  return true;
 }
 
 }  // namespace mamp::planners

@@ -47,8 +47,11 @@ class ClearanceBubbles {
     std::size_t cell;
     double clearance = 0.0;
   };
-  /// The straight motion between the two ends is surely free.
-  bool motionSurelyFree(const End& a, const End& b);
+  /// The straight motion between the two ends is surely free. When the ends' bubbles do not
+  /// cover it, up to `halvings` clearances along it are worked out (halving its pieces).
+  bool motionSurelyFree(const End& a, const End& b, unsigned halvings = 2);
+  /// The same between any two states (the direct connection from start to goal).
+  bool motionSurelyFree(const ompl::base::State* a, const ompl::base::State* b, unsigned halvings);
   /// A state's clearance less the rounding margin.
   double clearanceOf(const ompl::base::State* state);
 
@@ -61,6 +64,10 @@ class ClearanceBubbles {
   double exactBound(std::size_t cell);
   double displacement(std::size_t a, std::size_t b) const;
   double displacement(const ompl::base::State* a, const ompl::base::State* b) const;
+  /// Covers the motion from a (clearance ca) to b (cb), its displacement bound d, by the bubbles
+  /// of points along it, halving the pieces the bubbles at their ends leave uncovered.
+  bool halvedCover(const ompl::base::State* a, double ca, const ompl::base::State* b, double cb,
+                   double d, unsigned halvings);
 
   const StateGrid& grid_;
   const ompl::base::SpaceInformation& si_;
@@ -72,6 +79,7 @@ class ClearanceBubbles {
   std::vector<double> bound_;
   std::vector<std::uint8_t> exact_;  // the bound is the centre's own clearance
   ompl::base::State* probe_;
+  ompl::base::State* along_;  // a state along a motion being covered
   std::vector<double*> probeValues_;
   mutable std::vector<double> realsA_, realsB_;
   std::uint64_t clearances_ = 0;

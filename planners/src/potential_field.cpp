@@ -17,6 +17,7 @@
 #include "mamp/core/ignored_values.h"
 #include "mamp/core/object_space.h"
 #include "mamp/core/rigid_body_workspace.h"
+#include "mamp/core/swept_motion_validator.h"
 #include "mamp/core/timing.h"
 #include "mamp/planners/cspace/certified_cspace.h"
 #include "mamp/planners/cspace/cspace_cache.h"
@@ -203,12 +204,10 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   bubbles_.reset();
   counts_ = Counts{};
   answer_ = PotentialFieldAnswer::None;
-  if (directConnection_) {
-    ++counts_.motionChecks;
-    if (si_->checkMotion(start, goalState.state)) {
-      addPath({const_cast<ob::State*>(start), goalState.state});
-      return ob::PlannerStatus::EXACT_SOLUTION;
-    }
+  bubbles_ = clearanceBubbles_ ? ClearanceBubbles::forGrid(*grid_, *si_, start) : nullptr;
+  if (directConnection_ && directlyConnected(start, goalState.state)) {
+    addPath({const_cast<ob::State*>(start), goalState.state});
+    return ob::PlannerStatus::EXACT_SOLUTION;
   }
   const auto potentialStart = Clock::now();
   if (!potential_) potential_ = customPotential_ ? customPotential_ : choosePotential();
@@ -219,6 +218,21 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   const bool se2 = si_->getStateSpace()->getType() == ob::STATE_SPACE_SE2;
   return certified_ && rigid && se2 ? solveCertified(start, goalState.state, ptc)
                                     : solveOnGrid(start, goalState.state, ptc);
+}
+
+bool PotentialField::directlyConnected(const ob::State* start, const ob::State* goal) {
+  if (bubbles_) {
+    // Covering the motion with bubbles may take a quarter as many clearances as the motion
+    // check takes states; past that, the check is the cheaper way to an answer.
+    const auto* swept = dynamic_cast<const SweptMotionValidator*>(si_->getMotionValidator().get());
+    const unsigned halvings = swept ? std::max(4u, swept->stepCount(start, goal) / 4) : 16u;
+    if (bubbles_->motionSurelyFree(start, goal, halvings)) {
+      ++counts_.motionsCertified;
+      return true;
+    }
+  }
+  ++counts_.motionChecks;
+  return si_->checkMotion(start, goal);
 }
 
 ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const ob::State* goal,
@@ -289,7 +303,6 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
 ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::State* goal,
                                               const ob::PlannerTerminationCondition& ptc) {
   validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
-  bubbles_ = clearanceBubbles_ ? ClearanceBubbles::forGrid(*grid_, *si_, start) : nullptr;
   validity_->useBubbles(bubbles_.get());
   auto tally = [this] {
     counts_.expanded += gridSearch_->expanded();

@@ -44,11 +44,12 @@ StateGrid armGrid(const ob::SpaceInformationPtr& si, unsigned cells) {
   return StateGrid(si->getStateSpace(), resolution, {false, false, true});  // as pf: no wrist
 }
 
-/// The motion sampled 400 times: far denser than the validator's collision step.
-bool denselyFree(const ob::SpaceInformationPtr& si, const ob::State* a, const ob::State* b) {
+/// The motion sampled far more densely than the validator's collision step.
+bool denselyFree(const ob::SpaceInformationPtr& si, const ob::State* a, const ob::State* b,
+                 int samples = 400) {
   ob::ScopedState<> probe(si);
-  for (int i = 0; i <= 400; ++i) {
-    si->getStateSpace()->interpolate(a, b, i / 400.0, probe.get());
+  for (int i = 0; i <= samples; ++i) {
+    si->getStateSpace()->interpolate(a, b, static_cast<double>(i) / samples, probe.get());
     if (!si->isValid(probe.get())) return false;
   }
   return true;
@@ -131,6 +132,34 @@ TEST(ClearanceBubblesProperty, MovesItCertifiesPassTheMotionValidatorAndADenserC
   }
   EXPECT_GT(certified, 1000);
   EXPECT_GT(refused, 50) << "no move near the other arms was tried";
+}
+
+TEST(ClearanceBubblesProperty, LongMotionsItCoversPassTheMotionValidatorAndADenserCheck) {
+  std::mt19937 random(14);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  int covered = 0, refused = 0;
+  for (std::uint64_t seed = 1; seed <= 24; ++seed) {
+    const auto si = randomArmSpace(seed, random);
+    const StateGrid grid = armGrid(si, 48);
+    ob::ScopedState<> a(si), b(si);
+    setArmConfig(a.get(), {0.0, 0.0, 0.0});
+    const auto bubbles = ClearanceBubbles::forGrid(grid, *si, a.get());
+    ASSERT_TRUE(bubbles);
+    for (int i = 0; i < 60; ++i) {
+      setArmConfig(a.get(), {angle(random), angle(random), angle(random)});
+      setArmConfig(b.get(), {angle(random), angle(random), angle(random)});
+      if (!si->isValid(a.get()) || !si->isValid(b.get())) continue;
+      if (bubbles->motionSurelyFree(a.get(), b.get(), 64)) {
+        ++covered;
+        ASSERT_TRUE(si->checkMotion(a.get(), b.get())) << "seed " << seed;
+        ASSERT_TRUE(denselyFree(si, a.get(), b.get(), 4000)) << "seed " << seed;
+      } else {
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(covered, 100);
+  EXPECT_GT(refused, 50);
 }
 
 TEST(ClearanceBubblesProperty, PotentialFieldFindsTheSamePathsWithFewerChecks) {

@@ -173,6 +173,8 @@ class PotentialField : public ompl::base::Planner {
                                         const ompl::base::State* goal,
                                         const ompl::base::PlannerTerminationCondition& ptc);
   void addPath(const std::vector<ompl::base::State*>& states);
+  /// The straight start-goal motion is free: covered by clearance bubbles, or checked.
+  bool directlyConnected(const ompl::base::State* start, const ompl::base::State* goal);
 
   GridResolution resolution_;
   std::string potentialName_{"auto"};
