@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "cspace_bit_rows.h"
+
 namespace mamp::planners {
 
 // Dial's algorithm with the costs 1 and 2, a row of bits at a time (x along the bits, rows by y
@@ -14,6 +16,7 @@ CSpaceDistance::CSpaceDistance(const CertifiedCSpace& space, const CellKey& goal
   const std::vector<std::uint64_t> passable = space.passableRows();  // [t][y][word]
   const std::vector<std::uint64_t>& notEmpty = space.notEmptyRows();
   const std::size_t words = space.wordsPerRow();
+  const CSpaceBitRows geometry{ny_, nt_, words};
   const std::size_t rows = std::size_t{ny_} * nt_;
   steps_.assign(std::size_t{nx_} * rows, kUnreached);
   const CellKey root = goal.root();
@@ -51,27 +54,15 @@ CSpaceDistance::CSpaceDistance(const CertifiedCSpace& space, const CellKey& goal
     const std::size_t dueNow = (wave % 2) * size, dueNext = size - dueNow;
     touchedRows.clear();
     for (const std::size_t r : active) {
-      const std::uint64_t* f = &front[r * words];
-      for (std::size_t w = 0; w < words; ++w) {
-        std::uint64_t v = f[w] | (f[w] << 1) | (f[w] >> 1);
-        if (w > 0) v |= f[w - 1] >> 63;
-        if (w + 1 < words) v |= f[w + 1] << 63;
-        dilated[w] = v;
-      }
-      const auto y = static_cast<std::uint32_t>(r % ny_), t = static_cast<std::uint32_t>(r / ny_);
-      for (int dt = -1; dt <= 1; ++dt) {
-        const std::uint32_t tt = dt < 0 ? (t + nt_ - 1) % nt_ : dt > 0 ? (t + 1) % nt_ : t;
-        for (int dy = -1; dy <= 1; ++dy) {
-          const std::int64_t yy = std::int64_t{y} + dy;
-          if (yy < 0 || yy >= ny_) continue;
-          const std::size_t nr = std::size_t{tt} * ny_ + static_cast<std::size_t>(yy);
-          if (!touched[nr]) {
-            touched[nr] = 1;
-            touchedRows.push_back(nr);
-          }
-          for (std::size_t w = 0; w < words; ++w) touchedBits[nr * words + w] |= dilated[w];
+      for (std::size_t w = 0; w < words; ++w)
+        dilated[w] = geometry.dilatedWord(&front[r * words], w);
+      geometry.forRowsAround(r, [&](std::size_t nr) {
+        if (!touched[nr]) {
+          touched[nr] = 1;
+          touchedRows.push_back(nr);
         }
-      }
+        for (std::size_t w = 0; w < words; ++w) touchedBits[nr * words + w] |= dilated[w];
+      });
     }
     for (const std::size_t r : active) {
       for (std::size_t w = 0; w < words; ++w) front[r * words + w] = 0;

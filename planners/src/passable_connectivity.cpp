@@ -2,6 +2,8 @@
 
 #include <unordered_set>
 
+#include "cspace_bit_rows.h"
+
 namespace mamp::planners {
 
 namespace {
@@ -13,6 +15,7 @@ class RowFlood {
       : ny_(grid.cellsY),
         nt_(grid.cellsTheta),
         words_((grid.cellsX + 63) / 64),
+        geometry_{ny_, nt_, words_},
         passable_(std::move(passable)),
         reached_(passable_.size(), 0),
         queued_(std::size_t{ny_} * nt_, 0),
@@ -53,22 +56,10 @@ class RowFlood {
   }
 
  private:
-  std::size_t row(std::uint32_t y, std::uint32_t t) const { return std::size_t{t} * ny_ + y; }
-
-  template <class Fn>
-  void forRowsAround(std::uint32_t y, std::uint32_t t, Fn fn) const {
-    for (int dt = -1; dt <= 1; ++dt) {
-      const std::uint32_t tt = dt < 0 ? (t + nt_ - 1) % nt_ : dt > 0 ? (t + 1) % nt_ : t;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const std::int64_t yy = std::int64_t{y} + dy;
-        if (yy < 0 || yy >= ny_) continue;
-        fn(row(static_cast<std::uint32_t>(yy), tt));
-      }
-    }
-  }
+  std::size_t row(std::uint32_t y, std::uint32_t t) const { return geometry_.row(y, t); }
 
   void enqueueAround(std::uint32_t y, std::uint32_t t) {
-    forRowsAround(y, t, [&](std::size_t r) {
+    geometry_.forRowsAround(row(y, t), [&](std::size_t r) {
       if (!queued_[r]) {
         queued_[r] = 1;
         queue_.push_back(r);
@@ -82,14 +73,9 @@ class RowFlood {
     std::uint64_t* seeds = scratch_.data();
     std::fill(seeds, seeds + words_, 0);
     // Cells of this row touching a reached cell of the rows around it (x - 1 .. x + 1).
-    forRowsAround(y, t, [&](std::size_t nr) {
+    geometry_.forRowsAround(r, [&](std::size_t nr) {
       const std::uint64_t* other = &reached_[nr * words_];
-      for (std::uint32_t w = 0; w < words_; ++w) {
-        std::uint64_t v = other[w] | (other[w] << 1) | (other[w] >> 1);
-        if (w > 0) v |= other[w - 1] >> 63;
-        if (w + 1 < words_) v |= other[w + 1] << 63;
-        seeds[w] |= v;
-      }
+      for (std::uint32_t w = 0; w < words_; ++w) seeds[w] |= geometry_.dilatedWord(other, w);
     });
     bool grew = false;
     for (std::uint32_t w = 0; w < words_; ++w) {
@@ -127,6 +113,7 @@ class RowFlood {
   }
 
   std::uint32_t ny_, nt_, words_;
+  CSpaceBitRows geometry_;
   std::vector<std::uint64_t> passable_;
   std::vector<std::uint64_t> reached_;
   std::vector<std::uint8_t> queued_;
