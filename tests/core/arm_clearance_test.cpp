@@ -11,6 +11,7 @@
 #include "mamp/core/arm_space.h"
 #include "mamp/core/planning_spaces.h"
 #include "mamp/core/scene_generator.h"
+#include "support/random_arm_space.h"
 
 namespace mamp {
 namespace {
@@ -23,18 +24,8 @@ struct ArmWorld {
 };
 
 ArmWorld randomArmWorld(std::uint64_t seed, std::mt19937& random) {
-  SceneGeneratorOptions options;
-  options.seed = seed;
-  options.arms = 2 + static_cast<int>(seed % 3);
-  options.objects = 2;
-  const GeneratedScene generated = generateScene(options);
-  EXPECT_TRUE(generated.scene) << generated.failure;
-  auto geometry = std::make_shared<SceneGeometry>(*generated.scene);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
-  std::vector<ArmConfig> arms = geometry->restConfigs();
-  for (std::size_t b = 1; b < arms.size(); ++b) arms[b] = {angle(random), angle(random), 0.0};
   ArmWorld world;
-  world.si = makeArmSpaceInformation(geometry, 0, arms, {});
+  world.si = test::randomArmSpace(seed, random);
   world.checker =
       dynamic_cast<const ArmValidityChecker*>(world.si->getStateValidityChecker().get());
   return world;

@@ -12,10 +12,9 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "mamp/core/arm_space.h"
-#include "mamp/core/planning_spaces.h"
-#include "mamp/core/scene_generator.h"
 #include "mamp/planners/cell_validity.h"
 #include "mamp/planners/potential_field.h"
+#include "support/random_arm_space.h"
 
 namespace mamp::planners {
 namespace {
@@ -23,20 +22,7 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-/// Arm 0 of a generated scene (2 to 4 arms) with the others at random configurations.
-ob::SpaceInformationPtr randomArmSpace(std::uint64_t seed, std::mt19937& random) {
-  SceneGeneratorOptions options;
-  options.seed = seed;
-  options.arms = 2 + static_cast<int>(seed % 3);
-  options.objects = 2;
-  const GeneratedScene generated = generateScene(options);
-  EXPECT_TRUE(generated.scene) << generated.failure;
-  auto geometry = std::make_shared<SceneGeometry>(*generated.scene);
-  std::uniform_real_distribution<double> angle(-kPi, kPi);
-  std::vector<ArmConfig> arms = geometry->restConfigs();
-  for (std::size_t b = 1; b < arms.size(); ++b) arms[b] = {angle(random), angle(random), 0.0};
-  return makeArmSpaceInformation(geometry, 0, arms, {});
-}
+using test::randomArmSpace;
 
 StateGrid armGrid(const ob::SpaceInformationPtr& si, unsigned cells) {
   GridResolution resolution;
