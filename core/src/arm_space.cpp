@@ -1,6 +1,7 @@
 #include "mamp/core/arm_space.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include <ompl/base/ProjectionEvaluator.h>
@@ -79,6 +80,13 @@ ArmValidityChecker::ArmValidityChecker(ob::SpaceInformation* si, SceneGeometryPt
     if (other == arm_ || !geometry_->armsMayMeet(arm_, other)) continue;
     standing_.emplace_back(other, forwardKinematics(geometry_->scene().arms[b], arms_[b]));
   }
+  // Kinematics and segment distances round by a few ulps of the largest coordinate they meet:
+  // a base's, plus the reach and width of an arm.
+  double largest = 1.0;
+  for (const Arm& a : geometry_->scene().arms)
+    largest = std::max(largest, std::abs(a.base.x()) + std::abs(a.base.y()) + a.link1 + a.link2 +
+                                    a.linkWidth + 2.0 * geometry_->clearance());
+  clearanceRounding_ = 64.0 * std::numeric_limits<double>::epsilon() * largest;
 }
 
 bool ArmValidityChecker::isValid(const ArmConfig& q) const {

@@ -10,7 +10,6 @@ std::uint8_t CellValidity::decide(std::size_t cell) {
       ++certified_;
       return kValid;
     }
-    ++checks_;
     switch (bubbles_->classify(cell)) {
       case ClearanceBubbles::Verdict::Valid:
         return kValid;

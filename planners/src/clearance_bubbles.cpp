@@ -30,7 +30,7 @@ ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInforma
     : grid_(grid),
       si_(si),
       clearance_(clearance),
-      bound_(grid.cellCount(), 0.0),
+      bound_(grid.cellCount(), 0.0f),
       exact_(grid.cellCount(), 0),
       probe_(si.cloneState(reference)),
       along_(si.cloneState(reference)),
@@ -43,8 +43,9 @@ ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInforma
     stepCost_.push_back(weight * axis.cellWidth());
     extent += weight * (axis.high - axis.low);
   }
-  // Centres and their differences are rounded to a few ulps of the extent; the clearance too.
-  margin_ = 1e-9 * extent;
+  // Centres and their differences are rounded to a few ulps of the extent; the clearance by what
+  // its checker says, which grows with the scene's coordinates.
+  margin_ = 1e-9 * extent + 2.0 * clearance.clearanceRounding();
 }
 
 ClearanceBubbles::~ClearanceBubbles() {
@@ -65,16 +66,22 @@ ClearanceBubbles::Verdict ClearanceBubbles::classify(std::size_t cell) {
 
 void ClearanceBubbles::spread(std::size_t cell, unsigned axis, double left) {
   if (axis == grid_.dimension()) {
-    bound_[cell] = std::max(bound_[cell], left);
+    // Kept as a float, rounded down: a bound must never grow.
+    float bound = static_cast<float>(left);
+    if (static_cast<double>(bound) > left) bound = std::nextafter(bound, 0.0f);
+    bound_[cell] = std::max(bound_[cell], bound);
     return;
   }
   const GridAxis& a = grid_.axes()[axis];
   const long n = static_cast<long>(a.cells);
   const long home = static_cast<long>(grid_.coordinate(cell, axis));
   const double cost = stepCost_[axis];
-  // Steps k with left - k * cost > 0 (all of them when a step moves nothing).
+  // Steps k with left - k * cost > 0 (all of them when a step moves nothing), but at most
+  // kSpreadSteps: a bubble's cost is the cells it marks, and centres past that many steps away
+  // are cheaper worked out on their own when asked (on fine grids most never are).
   const double ratio = cost > 0.0 ? left / cost : HUGE_VAL;
-  const long reach = ratio < static_cast<double>(n) ? static_cast<long>(std::ceil(ratio)) - 1 : n;
+  long reach = ratio < static_cast<double>(n) ? static_cast<long>(std::ceil(ratio)) - 1 : n;
+  reach = std::min(reach, kSpreadSteps);
   auto visit = [&](long coordinate, long steps) {
     const double rest = left - static_cast<double>(steps) * cost;
     if (rest > 0.0 || cost == 0.0)

@@ -55,6 +55,7 @@ class ClearanceBubbles {
   /// A state's clearance less the rounding margin.
   double clearanceOf(const ompl::base::State* state);
 
+  /// Clearances worked out, at cell centres and elsewhere.
   std::uint64_t clearances() const { return clearances_; }
 
  private:
@@ -75,8 +76,9 @@ class ClearanceBubbles {
   std::vector<double> stepCost_;     // per axis: the displacement bound of one cell step
   std::vector<double> valueWeight_;  // per axis: the displacement per unit of its value
   double margin_ = 0.0;              // rounding allowance, taken off every clearance
+  static constexpr long kSpreadSteps = 8;
   // Per cell: a lower bound on the clearance at its centre, less the margin (0: none known).
-  std::vector<double> bound_;
+  std::vector<float> bound_;
   std::vector<std::uint8_t> exact_;  // the bound is the centre's own clearance
   ompl::base::State* probe_;
   ompl::base::State* along_;  // a state along a motion being covered

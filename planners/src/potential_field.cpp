@@ -127,6 +127,11 @@ std::vector<bool> PotentialField::valuesTheCheckerIgnores() const {
 
 void PotentialField::setup() {
   ob::Planner::setup();
+  // The last solve's searches refer to the grid about to be replaced.
+  certifiedSearch_.reset();
+  gridSearch_.reset();
+  validity_.reset();
+  bubbles_.reset();
   grid_ = std::make_unique<StateGrid>(si_->getStateSpace(), resolution_, valuesTheCheckerIgnores());
   // The potential is built in solve(), inside the time a benchmark measures; choosing it here
   // only reports a potential that cannot work on this space as a setup error.
@@ -226,7 +231,9 @@ bool PotentialField::directlyConnected(const ob::State* start, const ob::State* 
     // check takes states; past that, the check is the cheaper way to an answer.
     const auto* swept = dynamic_cast<const SweptMotionValidator*>(si_->getMotionValidator().get());
     const unsigned halvings = swept ? std::max(4u, swept->stepCount(start, goal) / 4) : 16u;
-    if (bubbles_->motionSurelyFree(start, goal, halvings)) {
+    const bool covered = bubbles_->motionSurelyFree(start, goal, halvings);
+    counts_.validityChecks = bubbles_->clearances();
+    if (covered) {
       ++counts_.motionsCertified;
       return true;
     }
@@ -307,7 +314,7 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
   auto tally = [this] {
     counts_.expanded += gridSearch_->expanded();
     counts_.reached += gridSearch_->reached();
-    counts_.validityChecks = validity_->checks();
+    counts_.validityChecks = validity_->checks() + (bubbles_ ? bubbles_->clearances() : 0);
     counts_.cellsCertified = validity_->certified();
     counts_.motionChecks += gridSearch_->motionChecks();
     counts_.motionsRecalled += gridSearch_->motionsRecalled();
@@ -339,7 +346,7 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
     const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
     counts_.potentialSeconds += secondsSince(prepareStart);
     if (!prepared) {
-      counts_.validityChecks = validity_->checks();
+      counts_.validityChecks = validity_->checks() + (bubbles_ ? bubbles_->clearances() : 0);
       counts_.timeLimit = true;
       answer_ = PotentialFieldAnswer::NotFoundAtResolution;
       return ob::PlannerStatus::TIMEOUT;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "mamp/plugin.h"
 #include "support/test_paths.h"
 
 namespace mamp::test {
@@ -119,7 +120,9 @@ TEST(CliPlugin, EveryKindOfBadPluginExitsTwoWithItsReason) {
       {testPlugin("mamp_test_no_entry_point"),
        testPlugin("mamp_test_no_entry_point") + ": not a mamp plugin"},
       {testPlugin("mamp_test_api_mismatch"),
-       testPlugin("mamp_test_api_mismatch") + ": built for plugin API 42, this mamp has 1"},
+       testPlugin("mamp_test_api_mismatch") + ": built for plugin API " +
+           std::to_string(MAMP_PLUGIN_API_VERSION + 41) + ", this mamp has " +
+           std::to_string(MAMP_PLUGIN_API_VERSION)},
       {testPlugin("mamp_test_duplicate_builtin"), "planner 'rrtconnect' is built in"},
       {testPlugin("mamp_test_register_throws"), "mamp_register_plugin threw"},
       {testPlugin("mamp_test_twin_a") + " --plugin " + testPlugin("mamp_test_twin_b"),

@@ -11,7 +11,9 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "mamp/core/arm_kinematics.h"
 #include "mamp/core/arm_space.h"
+#include "mamp/core/scene_geometry.h"
 #include "mamp/planners/cell_validity.h"
 #include "mamp/planners/potential_field.h"
 #include "support/random_arm_space.h"
@@ -146,6 +148,61 @@ TEST(ClearanceBubblesProperty, LongMotionsItCoversPassTheMotionValidatorAndADens
   }
   EXPECT_GT(covered, 100);
   EXPECT_GT(refused, 50);
+}
+
+// Arm B's tip touches arm A's wrist exactly when A stands at the centre of cell (i, j + 1), and
+// A's move from (i, j) points straight at it, so the bubble of (i, j) reaches (i, j + 1) within
+// rounding. Far from the origin the kinematics round by ulps of the coordinates: the bubbles must
+// still leave that cell to the checker. (On a grid this coarse the bound's own slack hides the
+// rounding up to about 1e12; without the checker's rounding allowance this fails from 1e13 on.)
+TEST(ClearanceBubblesProperty, AContactFarFromTheOriginIsNeverCertified) {
+  constexpr unsigned kCells = 256;
+  std::mt19937 random(15);
+  std::uniform_int_distribution<unsigned> anyCoordinate(0, kCells - 1);
+  const double w = 2.0 * kPi / kCells;
+  for (const double offset : {0.0, 1e8, 1e10, 1e12, 1e13, 1e14}) {
+    int invalid = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      const unsigned i = anyCoordinate(random), j = anyCoordinate(random) % (kCells - 1);
+      const double q1 = -kPi + (i + 0.5) * w, q2 = -kPi + (j + 1.5) * w;
+      const Vec2 elbow{std::cos(q1), std::sin(q1)};
+      const Vec2 wrist = elbow + Vec2(std::cos(q1 + q2), std::sin(q1 + q2));
+      const Vec2 along{-std::sin(q1 + q2), std::cos(q1 + q2)};  // the wrist's way as q2 grows
+      Scene scene;
+      scene.name = "far";
+      scene.workspace.expand(Vec2(offset - 5, offset - 5));
+      scene.workspace.expand(Vec2(offset + 5, offset + 5));
+      const double clearance = 0.05, reach = 0.05 + 2 * clearance + 0.05;
+      Arm a;
+      a.name = "a";
+      a.base = Vec2(offset, offset);
+      a.link1 = a.link2 = 1.0;
+      a.linkWidth = 0.1;
+      Arm b = a;
+      b.name = "b";
+      b.base = a.base + wrist + along * (reach + 2.0);  // b's tip at the contact distance
+      scene.arms = {a, b};
+      auto geometry = std::make_shared<SceneGeometry>(scene, clearance);
+      const std::vector<ArmConfig> arms{{0, 0, 0}, {std::atan2(-along.y(), -along.x()), 0, 0}};
+      const auto si = makeArmSpaceInformation(geometry, 0, arms, {});
+      const StateGrid grid = armGrid(si, kCells);
+      ob::ScopedState<> reference(si), centre(si);
+      setArmConfig(reference.get(), {0, 0, 0});
+      const auto bubbles = ClearanceBubbles::forGrid(grid, *si, reference.get());
+      ASSERT_TRUE(bubbles);
+      CellValidity validity(grid, *si, reference.get());
+      validity.useBubbles(bubbles.get());
+      const std::size_t before = grid.withCoordinate(grid.withCoordinate(0, 0, i), 1, j);
+      const std::size_t touching = grid.withCoordinate(before, 1, j + 1);
+      validity.valid(before);
+      centre = reference;
+      grid.cellCenter(touching, centre.get());
+      const bool truth = si->isValid(centre.get());
+      invalid += !truth;
+      ASSERT_EQ(validity.valid(touching), truth) << "offset " << offset << ", trial " << trial;
+    }
+    EXPECT_GT(invalid, 20) << "offset " << offset << ": the contact was not where it should be";
+  }
 }
 
 TEST(ClearanceBubblesProperty, PotentialFieldFindsTheSamePathsWithFewerChecks) {

@@ -23,8 +23,8 @@
 #include "mamp/planners/planner_registry.h"
 
 /// Raised whenever this header, PluginRegistry or the classes a plugin receives change in a way
-/// that a plugin built against the old ones would break.
-#define MAMP_PLUGIN_API_VERSION 1
+/// that a plugin built against the old ones would break (docs/plugins.md lists the versions).
+#define MAMP_PLUGIN_API_VERSION 2
 
 namespace mamp {
 

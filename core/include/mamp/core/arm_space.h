@@ -49,6 +49,7 @@ class ArmValidityChecker : public ompl::base::StateValidityChecker,
   double workspaceClearance(const ompl::base::State* state) const override;
   double workspaceClearance(const ArmConfig& q) const;
   std::vector<double> displacementPerValue() const override;
+  double clearanceRounding() const override { return clearanceRounding_; }
 
   int arm() const { return arm_; }
   const std::vector<ArmConfig>& arms() const { return arms_; }
@@ -62,6 +63,7 @@ class ArmValidityChecker : public ompl::base::StateValidityChecker,
   /// out once, not at every check.
   std::vector<std::pair<int, ArmPose>> standing_;
   mutable std::atomic<std::uint64_t> checks_{0};
+  double clearanceRounding_ = 0.0;
 };
 
 }  // namespace mamp

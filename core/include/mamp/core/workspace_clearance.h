@@ -22,6 +22,9 @@ class WorkspaceClearance {
   /// motion, no body point moves farther than the sum of weight * |change of the value| (angles
   /// the short way round), from any state.
   virtual std::vector<double> displacementPerValue() const = 0;
+  /// How far a computed clearance may be from the exact one by rounding (it grows with the
+  /// size of the coordinates). A certificate keeps twice this away from contact.
+  virtual double clearanceRounding() const = 0;
 };
 
 }  // namespace mamp

@@ -44,7 +44,7 @@ class CellValidity {
     if (k == kUnknown) k = decide(cell);
     return k == kValid;
   }
-  /// isValid calls and clearances worked out (each one geometric query of a centre).
+  /// isValid calls (the bubbles count the clearances they work out).
   std::uint64_t checks() const { return checks_; }
   /// Cells found valid inside another's bubble, with no query of their own.
   std::uint64_t certified() const { return certified_; }

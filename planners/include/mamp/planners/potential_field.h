@@ -196,6 +196,8 @@ class PotentialField : public ompl::base::Planner {
   // The last solve's search and what it searched, kept for getPlannerData.
   std::unique_ptr<CertifiedCSpace> cspace_;
   std::unique_ptr<CertifiedSearch> certifiedSearch_;
+  // The last grid solve's clearance bubbles; declared before the two that point into them.
+  std::unique_ptr<ClearanceBubbles> bubbles_;
   std::unique_ptr<CellValidity> validity_;
   std::unique_ptr<GridSearch> gridSearch_;
   GridPotentialPtr distanceFirstPotential_;
@@ -203,8 +205,6 @@ class PotentialField : public ompl::base::Planner {
   Counts counts_;
   bool cspaceNf1_{true};
   bool clearanceBubbles_{true};
-  // The last grid solve's bubbles (validity_ and gridSearch_ point into them).
-  std::unique_ptr<ClearanceBubbles> bubbles_;
 };
 
 }  // namespace mamp::planners
