@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+
+#include <ompl/base/DiscreteMotionValidator.h>
+
+#include "mamp/core/swept_motion_validator.h"
 
 namespace mamp::planners {
 
@@ -35,6 +40,9 @@ ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInforma
       probe_(si.cloneState(reference)),
       along_(si.cloneState(reference)),
       probeValues_(grid.valueAddresses(probe_)) {
+  const ob::MotionValidator* validator = si.getMotionValidator().get();
+  movesToo_ = dynamic_cast<const SweptMotionValidator*>(validator) ||
+              dynamic_cast<const ob::DiscreteMotionValidator*>(validator);
   const std::vector<double> weights = clearance.displacementPerValue();
   double extent = 1.0;
   for (const GridAxis& axis : grid.axes()) {
@@ -50,6 +58,7 @@ ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInforma
 
 ClearanceBubbles::~ClearanceBubbles() {
   si_.freeState(probe_);
+  si_.freeState(along_);
 }
 
 ClearanceBubbles::Verdict ClearanceBubbles::classify(std::size_t cell) {
@@ -67,7 +76,10 @@ ClearanceBubbles::Verdict ClearanceBubbles::classify(std::size_t cell) {
 void ClearanceBubbles::spread(std::size_t cell, unsigned axis, double left) {
   if (axis == grid_.dimension()) {
     // Kept as a float, rounded down: a bound must never grow.
-    float bound = static_cast<float>(left);
+    constexpr double kLargest = std::numeric_limits<float>::max();
+    float bound = left >= kLargest ? (std::isinf(left) ? std::numeric_limits<float>::infinity()
+                                                       : std::numeric_limits<float>::max())
+                                   : static_cast<float>(left);
     if (static_cast<double>(bound) > left) bound = std::nextafter(bound, 0.0f);
     bound_[cell] = std::max(bound_[cell], bound);
     return;
@@ -76,7 +88,7 @@ void ClearanceBubbles::spread(std::size_t cell, unsigned axis, double left) {
   const long n = static_cast<long>(a.cells);
   const long home = static_cast<long>(grid_.coordinate(cell, axis));
   const double cost = stepCost_[axis];
-  // Steps k with left - k * cost > 0 (all of them when a step moves nothing), but at most
+  // Steps k with left - k * cost > 0 (every step when a step moves nothing), but at most
   // kSpreadSteps: a bubble's cost is the cells it marks, and centres past that many steps away
   // are cheaper worked out on their own when asked (on fine grids most never are).
   const double ratio = cost > 0.0 ? left / cost : HUGE_VAL;
@@ -138,6 +150,7 @@ bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b, unsigned hal
   // A point a fraction t along the motion is within t * D of its place at a and (1 - t) * D of
   // its place at b: one of the two bubbles holds it for every t when the bounds add up past D
   // (whatever their signs).
+  if (!movesToo_) return false;
   constexpr std::size_t kNoCell = StateGrid::kNoCell;
   const double d = a.cell != kNoCell && b.cell != kNoCell ? displacement(a.cell, b.cell)
                                                           : displacement(a.state, b.state);
@@ -149,6 +162,7 @@ bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b, unsigned hal
 }
 
 bool ClearanceBubbles::motionSurelyFree(const ob::State* a, const ob::State* b, unsigned halvings) {
+  if (!movesToo_) return false;
   const double ca = clearanceOf(a);
   if (!(ca > 0.0)) return false;
   return halvedCover(a, ca, b, clearanceOf(b), displacement(a, b), halvings);

@@ -1,12 +1,15 @@
 // Free bubbles on a state grid (internal to PotentialField): when the validity checker gives a
 // workspace clearance (core/workspace_clearance.h), one clearance at a cell centre certifies
-// every centre whose body points all lie within it, and the clearances of two centres certify
-// the straight motion between them. Quinlan and Khatib's bubbles, on the grid's centres: cells
-// and moves far from every obstacle cost a few additions instead of a check each.
+// the centres nearby (up to kSpreadSteps along each axis) whose body points all lie within it,
+// and the clearances of two ends certify the straight motion between them. Quinlan and Khatib's
+// bubbles, on the grid's centres: cells and moves far from every obstacle cost a few additions
+// instead of a check each.
 //
 // Sound, and exact in what it answers: a cell it calls valid is valid under isValid, a move it
 // calls free passes the dense motion check; what it cannot certify still goes to the checker. So
-// the search answers, and its paths, are those it finds without bubbles.
+// the search answers, and its paths, are those it finds without bubbles. Moves are certified
+// only for the motion validators whose check is isValid along interpolate (mamp's
+// SweptMotionValidator, OMPL's DiscreteMotionValidator).
 #pragma once
 
 #include <cstddef>
@@ -59,7 +62,8 @@ class ClearanceBubbles {
   std::uint64_t clearances() const { return clearances_; }
 
  private:
-  /// Every centre whose displacement from `cell`'s is below `left` gets what is left of it.
+  /// Every centre up to kSpreadSteps away along each axis whose displacement from `cell`'s is
+  /// below `left` gets what is left of it.
   void spread(std::size_t cell, unsigned axis, double left);
   /// The bound at `cell`, worked out at its own centre first if it came from another's bubble.
   double exactBound(std::size_t cell);
@@ -82,6 +86,7 @@ class ClearanceBubbles {
   std::vector<std::uint8_t> exact_;  // the bound is the centre's own clearance
   ompl::base::State* probe_;
   ompl::base::State* along_;  // a state along a motion being covered
+  bool movesToo_ = false;     // the motion validator checks isValid along interpolate only
   std::vector<double*> probeValues_;
   mutable std::vector<double> realsA_, realsB_;
   std::uint64_t clearances_ = 0;

@@ -274,7 +274,8 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   const SearchCounts& c = certifiedSearch_->counts();
   counts_.expanded = c.expanded;
   counts_.reached = c.reached;
-  counts_.validityChecks = c.validityChecks + (validity_ ? validity_->checks() : 0);
+  counts_.validityChecks = c.validityChecks + (validity_ ? validity_->checks() : 0) +
+                           (bubbles_ ? bubbles_->clearances() : 0);
   counts_.motionChecks += c.motionChecks;
   counts_.freeMoves = c.freeMoves;
   counts_.splits = c.splits;

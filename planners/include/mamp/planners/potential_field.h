@@ -137,7 +137,7 @@ class PotentialField : public ompl::base::Planner {
   struct Counts {
     std::uint64_t expanded = 0;         // cells taken off the open list and entered
     std::uint64_t reached = 0;          // cells entered (the search tree's vertices)
-    std::uint64_t validityChecks = 0;   // isValid calls on cells
+    std::uint64_t validityChecks = 0;   // isValid calls and clearances worked out
     std::uint64_t motionChecks = 0;     // checkMotion calls
     std::uint64_t motionsRecalled = 0;  // moves a later search knew from an earlier one's checks
     std::uint64_t freeMoves = 0;        // moves between EMPTY cells needing no check
