@@ -96,7 +96,7 @@ void ClearanceBubbles::spread(std::size_t cell, unsigned axis, double left) {
   reach = std::min(reach, kSpreadSteps);
   auto visit = [&](long coordinate, long steps) {
     const double rest = left - static_cast<double>(steps) * cost;
-    if (rest > 0.0 || cost == 0.0)
+    if (rest > 0.0)
       spread(grid_.withCoordinate(cell, axis, static_cast<unsigned>(coordinate)), axis + 1, rest);
   };
   if (a.wraps && 2 * reach + 1 >= n) {
@@ -119,12 +119,8 @@ double ClearanceBubbles::exactBound(std::size_t cell) {
 
 double ClearanceBubbles::displacement(std::size_t a, std::size_t b) const {
   double d = 0.0;
-  for (unsigned axis = 0; axis < grid_.dimension(); ++axis) {
-    const unsigned ca = grid_.coordinate(a, axis), cb = grid_.coordinate(b, axis);
-    unsigned steps = ca > cb ? ca - cb : cb - ca;
-    if (grid_.axes()[axis].wraps) steps = std::min(steps, grid_.axes()[axis].cells - steps);
-    d += steps * stepCost_[axis];
-  }
+  for (unsigned axis = 0; axis < grid_.dimension(); ++axis)
+    d += grid_.stepsAlong(a, b, axis) * stepCost_[axis];
   return d;
 }
 

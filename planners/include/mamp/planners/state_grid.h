@@ -76,12 +76,14 @@ class StateGrid {
   /// the short way round on wrapping axes).
   unsigned stepsBetween(std::size_t a, std::size_t b) const {
     unsigned steps = 0;
-    for (unsigned axis = 0; axis < dimension(); ++axis) {
-      const unsigned ca = coordinate(a, axis), cb = coordinate(b, axis);
-      const unsigned d = ca > cb ? ca - cb : cb - ca;
-      steps += axes_[axis].wraps ? std::min(d, axes_[axis].cells - d) : d;
-    }
+    for (unsigned axis = 0; axis < dimension(); ++axis) steps += stepsAlong(a, b, axis);
     return steps;
+  }
+  /// The same along one axis.
+  unsigned stepsAlong(std::size_t a, std::size_t b, unsigned axis) const {
+    const unsigned ca = coordinate(a, axis), cb = coordinate(b, axis);
+    const unsigned d = ca > cb ? ca - cb : cb - ca;
+    return axes_[axis].wraps ? std::min(d, axes_[axis].cells - d) : d;
   }
 
  private:
