@@ -186,12 +186,15 @@ double CertifiedSearch::keyOf(const CellKey& cell) {
   return tree_.touch(cell, goalLeaf_) ? 0.0 : u;
 }
 
-void CertifiedSearch::orderByCSpaceDistance(const ob::PlannerTerminationCondition& ptc) {
-  // Its memory (about 22 bits a cell while the wave runs) is not spent on giant grids.
+bool CertifiedSearch::wantsCSpaceDistance() const {
+  // Its memory (about 23 bits a cell while the wave runs) is not spent on giant grids.
   constexpr std::size_t kMostCells = std::size_t{1} << 26;
-  if (!cspaceNf1_ || distanceTried_ || !trusted_ || !space_.rasterised() ||
-      space_.grid().levelZeroCount() > kMostCells)
-    return;
+  return cspaceNf1_ && !distanceTried_ && trusted_ && space_.rasterised() &&
+         space_.grid().levelZeroCount() <= kMostCells;
+}
+
+void CertifiedSearch::orderByCSpaceDistance(const ob::PlannerTerminationCondition& ptc) {
+  if (!wantsCSpaceDistance()) return;
   distanceTried_ = true;
   auto distance = std::make_unique<CSpaceDistance>(space_, goalLeaf_, ptc);
   if (!distance->complete()) return;
@@ -311,6 +314,16 @@ std::optional<SearchAnswer> CertifiedSearch::tryProof(const ob::PlannerTerminati
     }
   }
   ++counts_.proofs;
+  // Before any split, the C-space NF1's wave from the goal floods the very graph the proof
+  // floods (level-0 cells that are not FULL): where it is built, it answers the proof too.
+  if (tree_.splitRoots().empty() && wantsCSpaceDistance()) {
+    orderByCSpaceDistance(ptc);
+    if (distance_)
+      return distance_->steps(startLeaf_) == CSpaceDistance::kUnreached
+                 ? std::optional<SearchAnswer>(SearchAnswer::ProvedInfeasible)
+                 : std::nullopt;
+    if (ptc) return SearchAnswer::TimeLimit;
+  }
   const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);
   if (c == Connectivity::Disconnected) return SearchAnswer::ProvedInfeasible;
   if (c == Connectivity::Interrupted) return SearchAnswer::TimeLimit;

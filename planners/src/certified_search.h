@@ -102,6 +102,8 @@ class CertifiedSearch {
   /// After a connectivity test found start and goal connected: the C-space NF1 from the goal,
   /// and the open and refused leaves ordered by it (once per search).
   void orderByCSpaceDistance(const ompl::base::PlannerTerminationCondition& ptc);
+  /// Whether orderByCSpaceDistance would build the C-space NF1 now.
+  bool wantsCSpaceDistance() const;
   /// Rasterises the space if needed and asks whether start and goal are still connected.
   std::optional<SearchAnswer> tryProof(const ompl::base::PlannerTerminationCondition& ptc);
   std::uint8_t& flags(const CellKey& leaf);
