@@ -31,13 +31,15 @@ int wrappedStep(std::uint32_t from, std::uint32_t to, std::uint32_t cells) {
 CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSpace& space,
                                  const RigidBodyWorkspaceProvider& body,
                                  const GridPotential& potential, unsigned maxLevel,
-                                 std::uint64_t proofAfter, bool cspaceNf1)
+                                 std::uint64_t proofAfter, std::uint64_t proofOnStall,
+                                 bool cspaceNf1)
     : si_(si),
       space_(space),
       body_(body),
       potential_(potential),
       maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
       proofAfter_(proofAfter),
+      proofOnStall_(proofOnStall),
       cspaceNf1_(cspaceNf1),
       constrained_(body.rigidBodyWorkspace().hasConstraints),
       tree_(space.grid()),
@@ -358,7 +360,8 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       const bool eager = provedOnce_ && !refused_.empty() &&
                          refused_.front().potential < open_.front().potential &&
                          8 * (counts_.splits + 1) <= coarseExpanded_;
-      if (!provedOnce_ && counts_.expanded >= proofAfter_) {
+      const bool stalled = proofOnStall_ > 0 && sinceLowered_ >= proofOnStall_;
+      if (!provedOnce_ && (counts_.expanded >= proofAfter_ || stalled)) {
         if (const auto answer = tryProof(ptc)) return *answer;
         orderByCSpaceDistance(ptc);
       }
@@ -380,6 +383,12 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
         continue;
       }
       flags(entry.cell) |= kReached;
+      if (entry.potential < lowestExpanded_) {
+        lowestExpanded_ = entry.potential;
+        sinceLowered_ = 0;
+      } else {
+        ++sinceLowered_;
+      }
       if (entry.cell.level() == 0) reachedLevelZero_.push_back(entry.cell);
       setParent(entry.cell, entry.parent, entry.fromRoot);
       ++counts_.reached;

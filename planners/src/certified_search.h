@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <unordered_map>
@@ -45,7 +46,8 @@ class CertifiedSearch {
  public:
   CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
                   const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
-                  unsigned maxLevel, std::uint64_t proofAfter, bool cspaceNf1 = true);
+                  unsigned maxLevel, std::uint64_t proofAfter, std::uint64_t proofOnStall,
+                  bool cspaceNf1 = true);
   ~CertifiedSearch();
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
@@ -125,8 +127,11 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
-  std::uint64_t proofAfter_;  // a search this large without a path first asks for a proof
-  bool cspaceNf1_;            // order by the C-space NF1 once a proof found no answer
+  std::uint64_t proofAfter_;    // a search this large without a path first asks for a proof
+  std::uint64_t proofOnStall_;  // ... and one this long without lowering its least potential
+  double lowestExpanded_ = std::numeric_limits<double>::infinity();
+  std::uint64_t sinceLowered_ = 0;  // expansions since the least potential expanded fell
+  bool cspaceNf1_;                  // order by the C-space NF1 once a proof found no answer
   std::unique_ptr<CSpaceDistance> distance_;
   bool distanceTried_ = false;        // built once at most, even when a limit stopped it
   std::uint64_t coarseExpanded_ = 0;  // level-0 leaves entered: the budget for eager splits

@@ -64,6 +64,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                      &PotentialField::getKeepCache, "0,1");
   declareParam<unsigned>("proof_after", this, &PotentialField::setProofAfter,
                          &PotentialField::getProofAfter, "0:1:1000000000");
+  declareParam<unsigned>("proof_on_stall", this, &PotentialField::setProofOnStall,
+                         &PotentialField::getProofOnStall, "0:1:1000000000");
   declareParam<bool>("cspace_nf1", this, &PotentialField::setCSpaceNf1,
                      &PotentialField::getCSpaceNf1, "0,1");
   declareParam<bool>("clearance_bubbles", this, &PotentialField::setClearanceBubbles,
@@ -252,8 +254,8 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
       se2CellGrid(workspace.workspace, resolution_.positionCells, resolution_.thetaCells), cache_);
   counts_.certified = true;
 
-  certifiedSearch_ = std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_,
-                                                       maxRefinement_, proofAfter_, cspaceNf1_);
+  certifiedSearch_ = std::make_unique<CertifiedSearch>(
+      si_, *cspace_, body, *potential_, maxRefinement_, proofAfter_, proofOnStall_, cspaceNf1_);
   // Start and goal placed; then the potential, then the search.
   std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
   if (!found) {

@@ -103,6 +103,11 @@ class PotentialField : public ompl::base::Planner {
   /// Cells the certified search expands before it first asks whether a path can exist at all
   /// (rasterising every cell for the proof); the proof also runs whenever the search runs dry.
   void setProofAfter(unsigned expansions) { proofAfter_ = expansions; }
+  /// Certified search: the first proof also comes once this many cells in a row have been
+  /// expanded without lowering the least potential expanded (the search is filling a well of
+  /// the workspace potential, which the C-space NF1 built with the proof gets it out of); 0: off.
+  void setProofOnStall(unsigned expansions) { proofOnStall_ = expansions; }
+  unsigned getProofOnStall() const { return proofOnStall_; }
   /// `grid_nf1` only: expand this many cells on the state-space distance before building the NF1
   /// (which checks every reachable cell first); 0 builds it at once.
   void setDistanceFirst(unsigned expansions) { distanceFirst_ = expansions; }
@@ -186,6 +191,7 @@ class PotentialField : public ompl::base::Planner {
   bool certified_{true};
   unsigned maxRefinement_{5};
   unsigned proofAfter_{128};
+  unsigned proofOnStall_{32};
   unsigned distanceFirst_{64};
   bool keepCache_{false};
 
