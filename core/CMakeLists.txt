@@ -17,6 +17,7 @@ add_library(mamp_core SHARED
   src/object_space.cpp
   src/planning_spaces.cpp
   src/polygon.cpp
+  src/polygon_symmetry.cpp
   src/preliminary_checks.cpp
   src/region_union.cpp
   src/occupancy_bitmap.cpp
