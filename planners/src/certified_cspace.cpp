@@ -6,6 +6,7 @@
 
 #include "mamp/core/convex_decomposition.h"
 #include "mamp/core/convex_geometry.h"
+#include "mamp/core/polygon_symmetry.h"
 #include "mamp/core/timing.h"
 
 namespace mamp::planners {
@@ -108,6 +109,9 @@ CertifiedCSpace::CertifiedCSpace(const RigidBodyWorkspace& workspace, const Se2C
   const double scale = std::max({workspace_.width(), workspace_.height(), 1.0});
   margin_ = 1e-7 * scale;
   bodyPieces_ = convexDecomposition(workspace.checkedBody);
+  // A body turned onto itself to within a hundredth of the margin has the same C-obstacles to
+  // within it: the margin, which absorbs rounding far smaller than itself, absorbs that too.
+  symmetry_ = rotationalSymmetryOrder(workspace.checkedBody, 0.01 * margin_);
   const auto fixedEnd =
       workspace.staticObstacles.begin() + static_cast<long>(workspace.fixedObstacleCount);
   fixedPieces_ = piecesOf({workspace.staticObstacles.begin(), fixedEnd});
@@ -131,7 +135,7 @@ void CertifiedCSpace::rasterise() {
   auto layerOf = [&](const std::vector<Polygon>& pieces, const Aabb2* bounds) {
     auto build = [&] {
       ++stats_.layersBuilt;
-      return buildCSpaceLayer(bodyPieces_, pieces, grid_, margin_, bounds);
+      return buildCSpaceLayer(bodyPieces_, pieces, grid_, margin_, bounds, distinctSlices(0));
     };
     if (!cache_) return std::make_shared<const CSpaceLayer>(build());
     ContentHash key;
@@ -179,11 +183,17 @@ std::vector<std::uint64_t> CertifiedCSpace::passableRows() const {
   return rows;
 }
 
+std::uint32_t CertifiedCSpace::distinctSlices(unsigned level) const {
+  const std::uint32_t slices = grid_.cellsAt(grid_.cellsTheta, level);
+  return slices % symmetry_ == 0 ? slices / symmetry_ : slices;
+}
+
 CertifiedCSpace::SliceIndex& CertifiedCSpace::sliceFor(const CellKey& key) {
   if (slices_.size() <= key.level()) slices_.resize(key.level() + 1);
   auto& level = slices_[key.level()];
-  if (level.empty()) level.resize(grid_.cellsAt(grid_.cellsTheta, key.level()));
-  std::unique_ptr<SliceIndex>& slot = level[key.t()];
+  if (level.empty()) level.resize(distinctSlices(key.level()));
+  // The cells of a slice one period on meet the same C-obstacles: they share its index.
+  std::unique_ptr<SliceIndex>& slot = level[key.t() % level.size()];
   if (slot) return *slot;
   const auto begin = Clock::now();
   const CellShape shape = grid_.shape(key);

@@ -63,7 +63,7 @@ std::size_t CSpaceLayer::bytes() const {
 
 CSpaceLayer buildCSpaceLayer(const std::vector<Polygon>& bodyPieces,
                              const std::vector<Polygon>& obstaclePieces, const Se2CellGrid& grid,
-                             double margin, const Aabb2* workspace) {
+                             double margin, const Aabb2* workspace, std::uint32_t distinctSlices) {
   CSpaceLayer layer;
   layer.wordsPerRow = (grid.cellsX + 63) / 64;
   layer.slices.resize(grid.cellsTheta);
@@ -77,7 +77,13 @@ CSpaceLayer buildCSpaceLayer(const std::vector<Polygon>& bodyPieces,
   const CellShape shape = grid.shape(CellKey::make(0, 0, 0, 0));
   const CObstacleSlicer slicer(bodyPieces, obstaclePieces, shape.halfX, shape.halfY,
                                0.5 * grid.cellTheta);
+  const std::uint32_t period =
+      distinctSlices > 0 && distinctSlices < grid.cellsTheta ? distinctSlices : grid.cellsTheta;
   for (std::uint32_t t = 0; t < grid.cellsTheta; ++t) {
+    if (t >= period) {
+      layer.slices[t] = layer.slices[t - period];
+      continue;
+    }
     const CObstacleSlice slice = slicer.slice(grid.centre(CellKey::make(0, 0, 0, t)).theta);
     // The rows this slice may touch: those of its may-hit regions' boxes (full ones lie inside),
     // or all of them when leaving the workspace counts.

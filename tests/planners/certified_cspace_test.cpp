@@ -72,7 +72,8 @@ struct RandomWorld {
   std::vector<ObjectPlacement> held;
 };
 
-RandomWorld randomWorld(unsigned seed) {
+/// A seeded world; `body`, when given, replaces the random moving body (the rest is unchanged).
+RandomWorld randomWorld(unsigned seed, const std::optional<Polygon>& bodyOverride = std::nullopt) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Scene scene;
@@ -91,6 +92,7 @@ RandomWorld randomWorld(unsigned seed) {
   MovableObject body;
   body.name = "BODY";
   body.polygon = randomBody(rng);
+  if (bodyOverride) body.polygon = *bodyOverride;
   body.grasps = {{0, 0}};
   scene.objects.push_back(body);
   RandomWorld world;
@@ -195,6 +197,73 @@ TEST(CertifiedCSpaceProperty, FullCellsHoldNoValidAndEmptyCellsNoInvalidConfigur
   EXPECT_GT(refinedSamples, 100000u);
   EXPECT_GT(rasterFullSamples, 5000u);
   EXPECT_GT(rasterEmptySamples, 5000u);
+}
+
+TEST(CertifiedCSpaceProperty, SymmetricBodiesShareTheirSlicesAndStaySound) {
+  // Bodies that a half or a quarter turn maps onto itself: the slices one period on are the
+  // first period's, rasterised and one by one. Every class must hold in the later periods too.
+  std::uint64_t fullSamples = 0, emptySamples = 0;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(3000 + seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double a = 0.5 + 1.5 * unit(rng), b = 0.2 + 0.5 * unit(rng);
+    Polygon body;
+    unsigned order = 2;
+    switch (seed % 3) {
+      case 0:  // a bar
+        body = Polygon{{{-a, -b}, {a, -b}, {a, b}, {-a, b}}};
+        break;
+      case 1:  // a square, turned
+        body = Polygon{{{a, 0}, {0, a}, {-a, 0}, {0, -a}}};
+        order = 4;
+        break;
+      default:  // an S: three convex pieces
+        body = Polygon{
+            {{-a, -2 * b}, {b, -2 * b}, {b, 0}, {a, 0}, {a, 2 * b}, {-b, 2 * b}, {-b, 0}, {-a, 0}}};
+    }
+    const RandomWorld world = randomWorld(seed, body);
+    auto si = makeObjectSpaceInformation(world.geometry, 0, world.held, {});
+    const auto& workspace =
+        dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get())
+            ->rigidBodyWorkspace();
+    const std::array<unsigned, 5> thetas{8, 12, 16, 24, 32};
+    const Se2CellGrid grid =
+        se2CellGrid(world.geometry->scene().workspace, 32 + static_cast<unsigned>(unit(rng) * 48),
+                    thetas[seed % thetas.size()]);
+    CertifiedCSpace space(workspace, grid, nullptr);
+    CertifiedCSpace raster(workspace, grid, nullptr);
+    raster.rasterise();
+    // Grown by the clearance (rounded corners), the outline keeps its symmetry.
+    ASSERT_EQ(space.symmetry(), order) << "seed " << seed;
+    const std::uint32_t period = space.distinctSlices(0);
+    ASSERT_EQ(period * order, grid.cellsTheta);
+    std::uniform_int_distribution<std::uint32_t> cx(0, grid.cellsX - 1), cy(0, grid.cellsY - 1),
+        ct(period, grid.cellsTheta - 1);
+    ob::ScopedState<> state(si);
+    for (int k = 0; k < 300; ++k) {
+      CellKey key = CellKey::make(0, cx(rng), cy(rng), ct(rng));
+      const unsigned level = static_cast<unsigned>(rng() % 3);
+      for (unsigned l = 0; l < level; ++l) key = key.child(static_cast<unsigned>(rng() % 8));
+      const CellClass one = space.classify(key), rasterised = raster.classify(key);
+      for (int sample = 0; sample < 10; ++sample) {
+        setPose(state.get(), sampleInCell(rng, grid, key));
+        const bool valid = si->isValid(state.get());
+        for (const CellClass c : {one, rasterised}) {
+          if (c == CellClass::Full) {
+            ++fullSamples;
+            EXPECT_FALSE(valid) << "seed " << seed << ": valid pose in a FULL cell, level "
+                                << level;
+          } else if (c == CellClass::Empty) {
+            ++emptySamples;
+            EXPECT_TRUE(valid) << "seed " << seed << ": invalid pose in an EMPTY cell, level "
+                               << level;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(fullSamples, 20000u);
+  EXPECT_GT(emptySamples, 20000u);
 }
 
 TEST(CertifiedCSpaceProperty, MixedCellsAreFewAwayFromObstacleBoundaries) {

@@ -33,6 +33,11 @@ class CertifiedCSpace {
   ~CertifiedCSpace();
 
   const Se2CellGrid& grid() const { return grid_; }
+  /// The order of the body's rotational symmetry (1, 2 or 4, rotationalSymmetryOrder): the
+  /// C-obstacle slices repeat after a turn of 2 pi / symmetry.
+  unsigned symmetry() const { return symmetry_; }
+  /// Distinct theta slices at `level`: slice t + n is slice t (n slices make one period).
+  std::uint32_t distinctSlices(unsigned level) const;
   std::uint32_t wordsPerRow() const { return words_; }
 
   /// Class of a level-0 cell: from the bit rows once rasterised, else classified on its own.
@@ -79,6 +84,7 @@ class CertifiedCSpace {
   Se2CellGrid grid_;
   std::uint32_t words_ = 0;
   double margin_ = 0.0;
+  unsigned symmetry_ = 1;
   Aabb2 workspace_;
   std::shared_ptr<CSpaceCache> cache_;
   std::vector<Polygon> bodyPieces_;

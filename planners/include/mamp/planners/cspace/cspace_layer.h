@@ -28,9 +28,12 @@ struct CSpaceLayer {
 /// Rasterises the C-obstacles of `obstaclePieces` (convex, world frame) for the body made of
 /// `bodyPieces` (convex, body frame) at the centres of every level-0 cell of `grid`. `margin`
 /// absorbs rounding: regions are grown by it for `may` and shrunk by it for `full`. With a
-/// `workspace`, leaving it counts as colliding too.
+/// `workspace`, leaving it counts as colliding too. With `distinctSlices` below the grid's theta
+/// cells (a body symmetric under a turn of that many slices), slice t + distinctSlices is a copy
+/// of slice t.
 CSpaceLayer buildCSpaceLayer(const std::vector<Polygon>& bodyPieces,
                              const std::vector<Polygon>& obstaclePieces, const Se2CellGrid& grid,
-                             double margin, const Aabb2* workspace = nullptr);
+                             double margin, const Aabb2* workspace = nullptr,
+                             std::uint32_t distinctSlices = 0);
 
 }  // namespace mamp::planners
