@@ -122,7 +122,11 @@ class QueryCommand : public Command {
                 << "search   " << pf.validityChecks << " validity checks, " << pf.motionChecks
                 << " motion checks, " << pf.freeMoves << " free moves, " << pf.splits
                 << " cells split (deepest level " << pf.deepestLevel << ")";
-      if (pf.distanceCells > 0)
+      // The NF1's wave is also the first proof: it may have found the start out of its reach.
+      if (pf.distanceCells > 0 && last.provedInfeasible)
+        std::cout << "; the C-space NF1's wave from the goal reached " << pf.distanceCells
+                  << " cells, but not the start's";
+      else if (pf.distanceCells > 0)
         std::cout << "; ordered by the C-space NF1 after the first proof (" << pf.distanceCells
                   << " cells)";
       std::cout << "\n";
