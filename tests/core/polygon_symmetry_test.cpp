@@ -8,6 +8,8 @@
 
 #include "mamp/core/convex_geometry.h"
 #include "mamp/core/polygon_symmetry.h"
+#include "mamp/core/scene_loader.h"
+#include "support/test_paths.h"
 
 namespace mamp {
 namespace {
@@ -30,17 +32,13 @@ TEST(PolygonSymmetry, RectanglesSquaresAndOffCentreShapes) {
       rotationalSymmetryOrder(
           Polygon{{{-2, -1}, {1, -1}, {1, 0}, {2, 0}, {2, 1}, {-1, 1}, {-1, 0}, {-2, 0}}}, 0.0),
       2u);
-  // koga1992's OBJ_3: a mirror image of itself, not a turn of itself.
-  EXPECT_EQ(rotationalSymmetryOrder(Polygon{{{-0.8, -0.75},
-                                             {0.8, -0.75},
-                                             {0.8, 0.75},
-                                             {0.2, 0.75},
-                                             {0.2, 0.35},
-                                             {-0.2, 0.35},
-                                             {-0.2, 0.75},
-                                             {-0.8, 0.75}}},
-                                    0.0),
-            1u);
+  // koga1992's objects: two centred rectangles (OBJ_1 a square) and a notched block that is a
+  // mirror image of itself, not a turn of itself.
+  const Scene koga = loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  ASSERT_EQ(koga.objects.size(), 3u);
+  EXPECT_EQ(rotationalSymmetryOrder(koga.objects[0].polygon, 0.0), 4u);
+  EXPECT_EQ(rotationalSymmetryOrder(koga.objects[1].polygon, 0.0), 2u);
+  EXPECT_EQ(rotationalSymmetryOrder(koga.objects[2].polygon, 0.0), 1u);
   EXPECT_EQ(rotationalSymmetryOrder(Polygon{{{0, 0}, {1, 0}}}, 0.0), 1u);  // not a polygon
 }
 
