@@ -79,7 +79,18 @@ void CellTree::forEachNeighbour(const CellKey& leaf, Visit visit) const {
         if (dx == 0 && dy == 0 && dt == 0) continue;
         const std::int64_t x = std::int64_t{leaf.x()} + dx;
         if (x < 0 || x >= nx) continue;
-        const std::int64_t t = ((std::int64_t{leaf.t()} + dt) % nt + nt) % nt;
+        // Wrapped by a compare, not a division: this runs 26 times an expansion.
+        std::int64_t t = std::int64_t{leaf.t()} + dt;
+        t = t < 0 ? t + nt : t >= nt ? t - nt : t;
+        if (level == 0) {  // the common case: a level-0 neighbour that is not split
+          const CellKey cell =
+              CellKey::make(0, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
+                            static_cast<std::uint32_t>(t));
+          if (splitLevelZero_[slot(cell)] == 0) {
+            visit(cell);
+            continue;
+          }
+        }
         const CellKey found = leafAt(level, static_cast<std::uint32_t>(x),
                                      static_cast<std::uint32_t>(y), static_cast<std::uint32_t>(t));
         if (found.level() < level || (found.level() == level && !isLeaf(found))) {
