@@ -123,7 +123,7 @@ class QueryCommand : public Command {
                 << " motion checks, " << pf.freeMoves << " free moves, " << pf.splits
                 << " cells split (deepest level " << pf.deepestLevel << ")";
       // The NF1's wave is also the first proof: it may have found the start out of its reach.
-      if (pf.distanceCells > 0 && last.provedInfeasible)
+      if (pf.provedByDistance)
         std::cout << "; the C-space NF1's wave from the goal reached " << pf.distanceCells
                   << " cells, but not the start's";
       else if (pf.distanceCells > 0)

@@ -185,7 +185,10 @@ std::vector<std::uint64_t> CertifiedCSpace::passableRows() const {
 
 std::uint32_t CertifiedCSpace::distinctSlices(unsigned level) const {
   const std::uint32_t slices = grid_.cellsAt(grid_.cellsTheta, level);
-  return slices % symmetry_ == 0 ? slices / symmetry_ : slices;
+  if (slices % symmetry_ == 0) return slices / symmetry_;
+  // A quarter-turn body is a half-turn body too: when the quarters do not divide, the halves may.
+  if (symmetry_ == 4 && slices % 2 == 0) return slices / 2;
+  return slices;
 }
 
 CertifiedCSpace::SliceIndex& CertifiedCSpace::sliceFor(const CellKey& key) {

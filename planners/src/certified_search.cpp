@@ -320,10 +320,11 @@ std::optional<SearchAnswer> CertifiedSearch::tryProof(const ob::PlannerTerminati
   // floods (level-0 cells that are not FULL): where it is built, it answers the proof too.
   if (tree_.splitRoots().empty() && wantsCSpaceDistance()) {
     orderByCSpaceDistance(ptc);
-    if (distance_)
-      return distance_->steps(startLeaf_) == CSpaceDistance::kUnreached
-                 ? std::optional<SearchAnswer>(SearchAnswer::ProvedInfeasible)
-                 : std::nullopt;
+    if (distance_) {
+      if (distance_->steps(startLeaf_) != CSpaceDistance::kUnreached) return std::nullopt;
+      counts_.provedByDistance = true;
+      return SearchAnswer::ProvedInfeasible;
+    }
     if (ptc) return SearchAnswer::TimeLimit;
   }
   const Connectivity c = passableConnectivity(space_, tree_, startLeaf_, goalLeaf_, ptc);

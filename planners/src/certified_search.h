@@ -40,6 +40,7 @@ struct SearchCounts {
   unsigned proofs = 0;               // connectivity tests run
   unsigned deepestLevel = 0;
   std::uint64_t distanceCells = 0;  // cells the C-space NF1 reached (0: the search never used it)
+  bool provedByDistance = false;    // the C-space NF1's wave proved the start out of reach
 };
 
 class CertifiedSearch {
@@ -101,8 +102,9 @@ class CertifiedSearch {
   /// The open list's key of a leaf: its potential, 0 for a leaf ruled out that touches the goal's,
   /// infinite for a leaf the search drops.
   double keyOf(const CellKey& cell);
-  /// After a connectivity test found start and goal connected: the C-space NF1 from the goal,
-  /// and the open and refused leaves ordered by it (once per search).
+  /// With the first connectivity test (whose flood its wave is, before any split) or after one
+  /// found start and goal connected: the C-space NF1 from the goal, and the open and refused
+  /// leaves ordered by it (once per search).
   void orderByCSpaceDistance(const ompl::base::PlannerTerminationCondition& ptc);
   /// Whether orderByCSpaceDistance would build the C-space NF1 now.
   bool wantsCSpaceDistance() const;

@@ -77,8 +77,11 @@ CSpaceLayer buildCSpaceLayer(const std::vector<Polygon>& bodyPieces,
   const CellShape shape = grid.shape(CellKey::make(0, 0, 0, 0));
   const CObstacleSlicer slicer(bodyPieces, obstaclePieces, shape.halfX, shape.halfY,
                                0.5 * grid.cellTheta);
-  const std::uint32_t period =
-      distinctSlices > 0 && distinctSlices < grid.cellsTheta ? distinctSlices : grid.cellsTheta;
+  // A period that does not divide the slices would copy the wrong ones: no copies then.
+  const std::uint32_t period = distinctSlices > 0 && distinctSlices < grid.cellsTheta &&
+                                       grid.cellsTheta % distinctSlices == 0
+                                   ? distinctSlices
+                                   : grid.cellsTheta;
   for (std::uint32_t t = 0; t < grid.cellsTheta; ++t) {
     if (t >= period) {
       layer.slices[t] = layer.slices[t - period];

@@ -283,6 +283,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   counts_.splits = c.splits;
   counts_.deepestLevel = c.deepestLevel;
   counts_.distanceCells = c.distanceCells;
+  counts_.provedByDistance = c.provedByDistance;
   switch (*found) {
     case SearchAnswer::Solved: {
       std::vector<ob::State*> states;

@@ -11,6 +11,7 @@ namespace mamp::test {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 std::string koga() {
   return sourcePath("scenes/koga1992.yaml");
@@ -35,6 +36,13 @@ TEST(CliQuery, ProvedInfeasibleExitsOne) {
   const auto r = runMamp("query " + koga() + " --object OBJ_3 --others goal");
   EXPECT_EQ(r.exitCode, 1) << r.output;
   EXPECT_THAT(r.output, HasSubstr("proved infeasible"));
+  // The proof was the C-space NF1's wave from the goal missing the start.
+  EXPECT_THAT(lineStarting(r.output, "search"), HasSubstr("but not the start's"));
+  // Flooded on its own, the proof builds no NF1 and says nothing of one.
+  const auto flooded =
+      runMamp("query " + koga() + " --object OBJ_3 --others goal --param cspace_nf1=0");
+  EXPECT_EQ(flooded.exitCode, 1) << flooded.output;
+  EXPECT_THAT(lineStarting(flooded.output, "search"), Not(HasSubstr("C-space NF1")));
 }
 
 TEST(CliQuery, RepeatsForTheSameSeedInSeparateProcesses) {

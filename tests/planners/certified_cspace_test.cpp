@@ -226,7 +226,9 @@ TEST(CertifiedCSpaceProperty, SymmetricBodiesShareTheirSlicesAndStaySound) {
     const auto& workspace =
         dynamic_cast<const RigidBodyWorkspaceProvider*>(si->getStateValidityChecker().get())
             ->rigidBodyWorkspace();
-    const std::array<unsigned, 5> thetas{8, 12, 16, 24, 32};
+    // Counts the quarters divide, and counts only the halves divide (a square then shares half
+    // turns at level 0 and quarter turns from level 1 on).
+    const std::array<unsigned, 7> thetas{8, 6, 12, 10, 16, 24, 14};
     const Se2CellGrid grid =
         se2CellGrid(world.geometry->scene().workspace, 32 + static_cast<unsigned>(unit(rng) * 48),
                     thetas[seed % thetas.size()]);
@@ -236,7 +238,9 @@ TEST(CertifiedCSpaceProperty, SymmetricBodiesShareTheirSlicesAndStaySound) {
     // Grown by the clearance (rounded corners), the outline keeps its symmetry.
     ASSERT_EQ(space.symmetry(), order) << "seed " << seed;
     const std::uint32_t period = space.distinctSlices(0);
-    ASSERT_EQ(period * order, grid.cellsTheta);
+    const unsigned shared = grid.cellsTheta % order == 0 ? order : 2;
+    ASSERT_EQ(period * shared, grid.cellsTheta) << "seed " << seed;
+    ASSERT_EQ(space.distinctSlices(1) * order, 2 * grid.cellsTheta) << "seed " << seed;
     std::uniform_int_distribution<std::uint32_t> cx(0, grid.cellsX - 1), cy(0, grid.cellsY - 1),
         ct(period, grid.cellsTheta - 1);
     ob::ScopedState<> state(si);

@@ -170,9 +170,19 @@ TEST(PotentialField, ProvesAWalledOffGoalInfeasibleOnTheCertifiedSpace) {
   EXPECT_EQ(run.planner->answer(), PotentialFieldAnswer::ProvedInfeasible);
   EXPECT_TRUE(run.planner->counts().certified);
   EXPECT_TRUE(run.planner->getSpecs().provingSolutionNonExistence);
-  // The proof is the connectivity of cells that are not FULL: no cell needed a check.
+  // The proof is the connectivity of cells that are not FULL: no cell needed a check. Before any
+  // split it is read from the C-space NF1's wave, which never reached the start.
   EXPECT_EQ(run.planner->counts().validityChecks, 0u);
   EXPECT_GT(run.planner->counts().fullCells, 0u);
+  EXPECT_TRUE(run.planner->counts().provedByDistance);
+  EXPECT_GT(run.planner->counts().distanceCells, 0u);
+  // Without the C-space NF1 the cells are flooded on their own, with the same answer.
+  const PfRun flooded = runPf(
+      q, 60.0, [](PotentialField& pf) { ASSERT_TRUE(pf.params().setParam("cspace_nf1", "0")); });
+  EXPECT_EQ(flooded.status, kInfeasibleStatus);
+  EXPECT_FALSE(flooded.planner->counts().provedByDistance);
+  EXPECT_EQ(flooded.planner->counts().distanceCells, 0u);
+  EXPECT_EQ(flooded.planner->counts().fullCells, run.planner->counts().fullCells);
 }
 
 TEST(PotentialField, ProvesTheInfeasibleStepsOfThePapersScene) {
@@ -265,6 +275,26 @@ TEST(PotentialField, TheCSpaceNf1LeadsOutOfTheWellOfTheWorkspacePotential) {
     EXPECT_GT(nf1.planner->counts().distanceCells, 0u);
     EXPECT_LT(4 * nf1.planner->counts().expanded, well.planner->counts().expanded) << cells;
   }
+}
+
+TEST(PotentialField, AStalledSearchAsksForItsProofEarly) {
+  // The beam's search stops lowering its least potential a few cells in. With proof_on_stall
+  // (32 by default) the proof and the C-space NF1 come after 32 such cells; with 0, only after
+  // proof_after (128) cells: a longer stay in the well, the same kind of answer.
+  const auto q = test::makeObjectQuery("scenes/two_arm_carry.yaml", "BEAM");
+  const PfRun early = runPf(q, 30.0);
+  const PfRun late = runPf(q, 30.0, [](PotentialField& pf) {
+    EXPECT_EQ(pf.params().getParam("proof_on_stall")->getValue(), "32");
+    ASSERT_TRUE(pf.params().setParam("proof_on_stall", "0"));
+  });
+  ASSERT_EQ(early.status, ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(late.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *early.path);
+  expectValidPath(q, *late.path);
+  EXPECT_GT(early.planner->counts().distanceCells, 0u);
+  EXPECT_GT(late.planner->counts().distanceCells, 0u);
+  EXPECT_LT(early.planner->counts().expanded, 128u);
+  EXPECT_LT(early.planner->counts().expanded, late.planner->counts().expanded);
 }
 
 TEST(PotentialField, EveryPathPassesTheMotionValidatorOnRandomQueries) {

@@ -156,6 +156,7 @@ class PotentialField : public ompl::base::Planner {
     double cspaceSeconds = 0.0;          // building (or finding) the certified space
     double potentialSeconds = 0.0;       // preparing the potential
     std::uint64_t distanceCells = 0;     // cells the C-space NF1 reached (0: not used)
+    bool provedByDistance = false;       // the proof was the C-space NF1's wave missing the start
     std::uint64_t cellsCertified = 0;    // cells valid inside a clearance bubble, unchecked
     std::uint64_t motionsCertified = 0;  // moves free inside clearance bubbles, unchecked
   };

@@ -87,7 +87,7 @@ void CellTree::forEachNeighbour(const CellKey& leaf, Visit visit) const {
               CellKey::make(0, static_cast<std::uint32_t>(x), static_cast<std::uint32_t>(y),
                             static_cast<std::uint32_t>(t));
           if (splitLevelZero_[slot(cell)] == 0) {
-            visit(cell);
+            if (cell != leaf) visit(cell);  // one theta cell: a theta step wraps onto itself
             continue;
           }
         }

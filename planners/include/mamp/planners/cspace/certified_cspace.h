@@ -36,7 +36,8 @@ class CertifiedCSpace {
   /// The order of the body's rotational symmetry (1, 2 or 4, rotationalSymmetryOrder): the
   /// C-obstacle slices repeat after a turn of 2 pi / symmetry.
   unsigned symmetry() const { return symmetry_; }
-  /// Distinct theta slices at `level`: slice t + n is slice t (n slices make one period).
+  /// Distinct theta slices at `level`: slice t + n is slice t (n slices make one period; a
+  /// quarter-turn body falls back to its half turns when the quarters do not divide the slices).
   std::uint32_t distinctSlices(unsigned level) const;
   std::uint32_t wordsPerRow() const { return words_; }
 
