@@ -59,6 +59,7 @@ ClearanceBubbles::ClearanceBubbles(const StateGrid& grid, const ob::SpaceInforma
 ClearanceBubbles::~ClearanceBubbles() {
   si_.freeState(probe_);
   si_.freeState(along_);
+  for (const EndClearance& end : ends_) si_.freeState(end.state);
 }
 
 ClearanceBubbles::Verdict ClearanceBubbles::classify(std::size_t cell) {
@@ -142,6 +143,15 @@ double ClearanceBubbles::clearanceOf(const ob::State* state) {
   return clearance_.workspaceClearance(state) - margin_;
 }
 
+double ClearanceBubbles::endClearance(const ob::State* state) {
+  for (const EndClearance& end : ends_)
+    if (si_.equalStates(end.state, state)) return end.clearance;
+  const double clearance = clearanceOf(state);
+  // A query has two ends: the first two states asked are remembered, any other is not.
+  if (ends_.size() < 2) ends_.push_back({si_.cloneState(state), clearance});
+  return clearance;
+}
+
 bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b, unsigned halvings) {
   // A point a fraction t along the motion is within t * D of its place at a and (1 - t) * D of
   // its place at b: one of the two bubbles holds it for every t when the bounds add up past D
@@ -159,9 +169,9 @@ bool ClearanceBubbles::motionSurelyFree(const End& a, const End& b, unsigned hal
 
 bool ClearanceBubbles::motionSurelyFree(const ob::State* a, const ob::State* b, unsigned halvings) {
   if (!movesToo_) return false;
-  const double ca = clearanceOf(a);
+  const double ca = endClearance(a);
   if (!(ca > 0.0)) return false;
-  return halvedCover(a, ca, b, clearanceOf(b), displacement(a, b), halvings);
+  return halvedCover(a, ca, b, endClearance(b), displacement(a, b), halvings);
 }
 
 bool ClearanceBubbles::halvedCover(const ob::State* a, double ca, const ob::State* b, double cb,

@@ -57,6 +57,9 @@ class ClearanceBubbles {
   bool motionSurelyFree(const ompl::base::State* a, const ompl::base::State* b, unsigned halvings);
   /// A state's clearance less the rounding margin.
   double clearanceOf(const ompl::base::State* state);
+  /// clearanceOf for an exact end of the query (its start or goal), worked out once however many
+  /// times the direct connection and the searches ask (the first two states asked are kept).
+  double endClearance(const ompl::base::State* state);
 
   /// Clearances worked out, at cell centres and elsewhere.
   std::uint64_t clearances() const { return clearances_; }
@@ -90,6 +93,11 @@ class ClearanceBubbles {
   std::vector<double*> probeValues_;
   mutable std::vector<double> realsA_, realsB_;
   std::uint64_t clearances_ = 0;
+  struct EndClearance {
+    ompl::base::State* state;  // a copy of the end
+    double clearance;
+  };
+  std::vector<EndClearance> ends_;
 };
 
 }  // namespace mamp::planners

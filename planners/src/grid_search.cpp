@@ -37,7 +37,7 @@ bool GridSearch::motionFree(End from, End to, MotionMemo::Known* known) {
 bool GridSearch::motionSurelyFree(End from, End to) {
   auto end = [this](End e, double& clearance) {
     if (e.cell == StateGrid::kNoCell && std::isnan(clearance))
-      clearance = bubbles_->clearanceOf(e.state);
+      clearance = bubbles_->endClearance(e.state);
     return ClearanceBubbles::End{e.state, e.cell, clearance};
   };
   // A move's end that is no centre is the exact start it leaves or the exact goal it enters.

@@ -122,6 +122,31 @@ TEST(ClearanceBubblesProperty, MovesItCertifiesPassTheMotionValidatorAndADenserC
   EXPECT_GT(refused, 50) << "no move near the other arms was tried";
 }
 
+TEST(ClearanceBubbles, WorksOutTheClearanceOfEachEndOnce) {
+  // The direct connection and both grid searches ask for the exact start's and goal's
+  // clearances: each is worked out once, the same value clearanceOf gives.
+  std::mt19937 random(3);
+  const auto si = randomArmSpace(1, random);
+  const StateGrid grid = armGrid(si, 32);
+  ob::ScopedState<> start(si), goal(si), other(si);
+  setArmConfig(start.get(), {0.1, 0.2, 0.3});
+  setArmConfig(goal.get(), {-0.4, 0.5, 0.0});
+  setArmConfig(other.get(), {1.0, -1.0, 0.0});
+  const auto bubbles = ClearanceBubbles::forGrid(grid, *si, start.get());
+  ASSERT_TRUE(bubbles);
+  const double s = bubbles->clearanceOf(start.get()), g = bubbles->clearanceOf(goal.get());
+  const std::uint64_t before = bubbles->clearances();
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(bubbles->endClearance(start.get()), s);
+    EXPECT_EQ(bubbles->endClearance(goal.get()), g);
+  }
+  EXPECT_EQ(bubbles->clearances(), before + 2);
+  // A third state is not kept: asked twice, worked out twice.
+  bubbles->endClearance(other.get());
+  bubbles->endClearance(other.get());
+  EXPECT_EQ(bubbles->clearances(), before + 4);
+}
+
 TEST(ClearanceBubblesProperty, LongMotionsItCoversPassTheMotionValidatorAndADenserCheck) {
   std::mt19937 random(14);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
