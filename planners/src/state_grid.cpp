@@ -82,9 +82,8 @@ void StateGrid::cellCenter(std::size_t cell, ob::State* state) const {
   // Each axis's value written where it lives: no round trip of the whole state through reals
   // (the search writes a centre for every cell it queues).
   const std::vector<ob::StateSpace::ValueLocation>& locations = space_->getValueLocations();
-  for (std::size_t k = 0; k < axes_.size(); ++k)
-    *space_->getValueAddressAtLocation(state, locations[axes_[k].value]) =
-        axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
+  for (unsigned k = 0; k < dimension(); ++k)
+    *space_->getValueAddressAtLocation(state, locations[axes_[k].value]) = centreValue(cell, k);
 }
 
 std::vector<double*> StateGrid::valueAddresses(ob::State* state) const {

@@ -9,6 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/documented_exit_codes.h"
 #include "support/test_paths.h"
 
 namespace mamp {
@@ -21,10 +22,10 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
 
-constexpr int kSuccess = 0;
-constexpr int kBadInput = 2;
-constexpr int kCheckFailed = 3;
-constexpr int kInternalError = 70;
+using test::kBadInput;
+using test::kCheckFailed;
+using test::kInternalError;
+using test::kSuccess;
 
 /// A path for the shell, single-quoted.
 std::string quoted(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/documented_exit_codes.h"
 #include "support/test_paths.h"
 
 namespace mamp {
@@ -22,9 +23,9 @@ using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
 using ::testing::Not;
 
-constexpr int kSuccess = 0;
-constexpr int kBadInput = 2;
-constexpr int kInvalidPlan = 4;
+using test::kBadInput;
+using test::kInvalidPlan;
+using test::kSuccess;
 
 std::string quoted(const std::string& path) {
   return "'" + path + "'";

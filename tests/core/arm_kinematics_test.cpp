@@ -12,6 +12,7 @@
 
 #include "mamp/core/arm_kinematics.h"
 #include "mamp/core/exact_geometry.h"
+#include "support/scene_builders.h"
 #include "support/test_budget.h"
 
 namespace mamp {
@@ -22,13 +23,7 @@ double uniform(std::mt19937& rng, double lo, double hi) {
 }
 
 Arm makeArm(const Vec2& base, double l1, double l2, double width = 0.4) {
-  Arm arm;
-  arm.name = "ARM";
-  arm.base = base;
-  arm.link1 = l1;
-  arm.link2 = l2;
-  arm.linkWidth = width;
-  return arm;
+  return test::armAt("ARM", base, l1, l2, width);
 }
 
 Arm randomArm(std::mt19937& rng) {

@@ -12,7 +12,7 @@
 #include "mamp/core/exact_geometry.h"
 #include "mamp/core/grasping.h"
 #include "mamp/core/scene_loader.h"
-#include "support/test_paths.h"
+#include "support/scene_builders.h"
 
 namespace mamp {
 namespace {
@@ -22,19 +22,13 @@ double uniform(std::mt19937& rng, double lo, double hi) {
 }
 
 Scene koga() {
-  return loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  return test::kogaScene();
 }
 
+/// This file's arms: links 0.4 wide.
 Arm makeArm(const std::string& name, const Vec2& base, double l1, double l2,
             const ArmConfig& rest) {
-  Arm arm;
-  arm.name = name;
-  arm.base = base;
-  arm.link1 = l1;
-  arm.link2 = l2;
-  arm.linkWidth = 0.4;
-  arm.rest = rest;
-  return arm;
+  return test::armAt(name, base, l1, l2, 0.4, rest);
 }
 
 /// Three arms around a 12 x 8 table; object 0 is a bar needing one arm, object 1 the same bar

@@ -8,7 +8,7 @@
 
 #include "mamp/core/preliminary_checks.h"
 #include "mamp/core/scene_loader.h"
-#include "support/test_paths.h"
+#include "support/scene_builders.h"
 
 namespace mamp {
 namespace {
@@ -17,7 +17,7 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 
 Scene koga() {
-  return loadScene(test::sourcePath("scenes/koga1992.yaml"));
+  return test::kogaScene();
 }
 
 CheckReport check(Scene scene) {
@@ -110,16 +110,10 @@ TEST(PreliminaryChecksTest, GoalPartlyOutsideTheWorkspace) {
   EXPECT_THAT(r.detail, HasSubstr("outside the workspace"));
 }
 
+/// This file's arms: links 0.3 wide.
 Arm makeArm(const std::string& name, const Vec2& base, double l1, double l2,
             const ArmConfig& rest) {
-  Arm arm;
-  arm.name = name;
-  arm.base = base;
-  arm.link1 = l1;
-  arm.link2 = l2;
-  arm.linkWidth = 0.3;
-  arm.rest = rest;
-  return arm;
+  return test::armAt(name, base, l1, l2, 0.3, rest);
 }
 
 /// A 20 x 14 workspace with arms reaching 1..5 from (3, 3) and (17, 11), folded at rest, a box

@@ -54,9 +54,11 @@ class StateGrid {
   /// through them skips the walk down the compound space per value.
   std::vector<double*> valueAddresses(ompl::base::State* state) const;
   void cellCenter(std::size_t cell, const std::vector<double*>& addresses) const {
-    for (std::size_t k = 0; k < axes_.size(); ++k)
-      *addresses[k] =
-          axes_[k].low + (coordinate(cell, static_cast<unsigned>(k)) + 0.5) * axes_[k].cellWidth();
+    for (unsigned k = 0; k < dimension(); ++k) *addresses[k] = centreValue(cell, k);
+  }
+  /// The value on `axis` at the centre of `cell`.
+  double centreValue(std::size_t cell, unsigned axis) const {
+    return axes_[axis].low + (coordinate(cell, axis) + 0.5) * axes_[axis].cellWidth();
   }
   /// The cell one step along `direction`, or kNoCell past a non-wrapping edge.
   std::size_t neighbour(std::size_t cell, unsigned direction) const;
