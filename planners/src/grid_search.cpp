@@ -35,13 +35,13 @@ bool GridSearch::motionFree(End from, End to, MotionMemo::Known* known) {
 }
 
 bool GridSearch::motionSurelyFree(End from, End to) {
-  auto end = [this](End e, double& clearance) {
-    if (e.cell == StateGrid::kNoCell && std::isnan(clearance))
-      clearance = bubbles_->endClearance(e.state);
+  // A move's end that is no centre is the exact start it leaves or the exact goal it enters,
+  // whose clearance the bubbles work out once.
+  auto end = [this](End e) {
+    const double clearance = e.cell == StateGrid::kNoCell ? bubbles_->endClearance(e.state) : 0.0;
     return ClearanceBubbles::End{e.state, e.cell, clearance};
   };
-  // A move's end that is no centre is the exact start it leaves or the exact goal it enters.
-  return bubbles_->motionSurelyFree(end(from, startClearance_), end(to, goalClearance_));
+  return bubbles_->motionSurelyFree(end(from), end(to));
 }
 
 GridSearch::Answer GridSearch::run(const ob::State* start, const ob::State* goal,

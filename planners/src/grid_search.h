@@ -94,9 +94,6 @@ class GridSearch {
   CellValidity& validity_;
   MotionMemo* memo_;
   ClearanceBubbles* bubbles_;
-  // The clearances of the exact start and goal (NaN until asked).
-  double startClearance_ = std::numeric_limits<double>::quiet_NaN();
-  double goalClearance_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<std::uint8_t> parentDirection_;
   std::vector<std::size_t> pathCells_;
   std::size_t startCell_ = StateGrid::kNoCell;
