@@ -130,6 +130,10 @@ class QueryCommand : public Command {
         std::cout << "; ordered by the C-space NF1 after the first proof (" << pf.distanceCells
                   << " cells)";
       std::cout << "\n";
+      // The cells above are the grid that answered: the first look's when it did.
+      if (pf.coarseExpanded > 0)
+        std::cout << "first    " << pf.coarseExpanded << " cells expanded at half resolution; "
+                  << (pf.coarseAnswered ? "that answered" : "then the full grid") << "\n";
     }
 
     if (!output_.empty()) {

@@ -32,7 +32,7 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
                                  const RigidBodyWorkspaceProvider& body,
                                  const GridPotential& potential, unsigned maxLevel,
                                  std::uint64_t proofAfter, std::uint64_t proofOnStall,
-                                 bool cspaceNf1)
+                                 bool cspaceNf1, std::uint64_t expansionLimit)
     : si_(si),
       space_(space),
       body_(body),
@@ -40,6 +40,7 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
       maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
       proofAfter_(proofAfter),
       proofOnStall_(proofOnStall),
+      expansionLimit_(expansionLimit),
       cspaceNf1_(cspaceNf1),
       constrained_(body.rigidBodyWorkspace().hasConstraints),
       tree_(space.grid()),
@@ -399,6 +400,8 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
         tracePath(entry.cell, false);
         return SearchAnswer::Solved;
       }
+      if (expansionLimit_ > 0 && counts_.expanded >= expansionLimit_)
+        return SearchAnswer::ExpansionLimit;
       expand(entry.cell, false);
     }
     // The open list ran dry: the first time, or with splits since, connectivity may tell.

@@ -27,7 +27,8 @@
 
 namespace mamp::planners {
 
-enum class SearchAnswer { Solved, ProvedInfeasible, TimeLimit, DepthLimit };
+/// DepthLimit: nothing left to refine; ExpansionLimit: the search's own budget of expansions.
+enum class SearchAnswer { Solved, ProvedInfeasible, TimeLimit, DepthLimit, ExpansionLimit };
 
 struct SearchCounts {
   std::uint64_t expanded = 0;        // leaves taken off the open list and entered
@@ -48,7 +49,7 @@ class CertifiedSearch {
   CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
                   const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
                   unsigned maxLevel, std::uint64_t proofAfter, std::uint64_t proofOnStall,
-                  bool cspaceNf1 = true);
+                  bool cspaceNf1 = true, std::uint64_t expansionLimit = 0);
   ~CertifiedSearch();
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
@@ -129,8 +130,9 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
-  std::uint64_t proofAfter_;    // a search this large without a path first asks for a proof
-  std::uint64_t proofOnStall_;  // ... and one this long without lowering its least potential
+  std::uint64_t proofAfter_;      // a search this large without a path first asks for a proof
+  std::uint64_t proofOnStall_;    // ... and one this long without lowering its least potential
+  std::uint64_t expansionLimit_;  // the search gives up after this many expansions (0: never)
   double lowestExpanded_ = std::numeric_limits<double>::infinity();
   std::uint64_t sinceLowered_ = 0;  // expansions since the least potential expanded fell
   bool cspaceNf1_;                  // order by the C-space NF1 once a proof found no answer

@@ -66,6 +66,8 @@ PotentialField::PotentialField(const ob::SpaceInformationPtr& si)
                          &PotentialField::getProofAfter, "0:1:1000000000");
   declareParam<unsigned>("proof_on_stall", this, &PotentialField::setProofOnStall,
                          &PotentialField::getProofOnStall, "0:1:1000000000");
+  declareParam<unsigned>("coarse_first", this, &PotentialField::setCoarseFirst,
+                         &PotentialField::getCoarseFirst, "0:1:1000000000");
   declareParam<bool>("cspace_nf1", this, &PotentialField::setCSpaceNf1,
                      &PotentialField::getCSpaceNf1, "0,1");
   declareParam<bool>("clearance_bubbles", this, &PotentialField::setClearanceBubbles,
@@ -138,6 +140,8 @@ void PotentialField::setup() {
   // The potential is built in solve(), inside the time a benchmark measures; choosing it here
   // only reports a potential that cannot work on this space as a setup error.
   potential_.reset();
+  finePotential_.reset();
+  coarsePotential_.reset();
   if (!customPotential_) potentialKind();
 }
 
@@ -151,6 +155,8 @@ void PotentialField::clear() {
   counts_ = Counts{};
   answer_ = PotentialFieldAnswer::None;
   potential_.reset();
+  finePotential_.reset();
+  coarsePotential_.reset();
   if (cache_ && !keepCache_) cache_->clear();
 }
 
@@ -171,13 +177,13 @@ std::string PotentialField::potentialKind() const {
   return name;
 }
 
-GridPotentialPtr PotentialField::choosePotential() const {
+GridPotentialPtr PotentialField::choosePotential(unsigned bitmapCells) const {
   const std::string name = potentialKind();
   if (name == "workspace_nf1") {
     const auto* rigid =
         dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
     return std::make_shared<WorkspaceNf1Potential>(
-        rigid->rigidBodyWorkspace(), bitmapCells_,
+        rigid->rigidBodyWorkspace(), bitmapCells,
         arbitration_ == "sum" ? Arbitration::Sum : Arbitration::MinPlusEpsilonMax, epsilon_,
         centreField_);
   }
@@ -216,15 +222,26 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
     addPath({const_cast<ob::State*>(start), goalState.state});
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
-  const auto potentialStart = Clock::now();
-  if (!potential_) potential_ = customPotential_ ? customPotential_ : choosePotential();
-  counts_.potentialSeconds = secondsSince(potentialStart);
-
   const auto* rigid =
       dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
   const bool se2 = si_->getStateSpace()->getType() == ob::STATE_SPACE_SE2;
-  return certified_ && rigid && se2 ? solveCertified(start, goalState.state, ptc)
-                                    : solveOnGrid(start, goalState.state, ptc);
+  if (certified_ && rigid && se2) return solveCertified(start, goalState.state, ptc);
+  const auto potentialStart = Clock::now();
+  if (!potential_) potential_ = customPotential_ ? customPotential_ : choosePotential(bitmapCells_);
+  counts_.potentialSeconds = secondsSince(potentialStart);
+  return solveOnGrid(start, goalState.state, ptc);
+}
+
+std::optional<GridResolution> PotentialField::coarseResolution() const {
+  // A custom potential may depend on the grid it is given; a grid this coarse already is the
+  // first look.
+  if (coarseFirst_ == 0 || customPotential_ || potentialKind() != "workspace_nf1" ||
+      resolution_.positionCells < 16 || resolution_.thetaCells < 8)
+    return std::nullopt;
+  GridResolution coarse = resolution_;
+  coarse.positionCells /= 2;
+  coarse.thetaCells /= 2;
+  return coarse;
 }
 
 bool PotentialField::directlyConnected(const ob::State* start, const ob::State* goal) {
@@ -246,44 +263,31 @@ bool PotentialField::directlyConnected(const ob::State* start, const ob::State* 
 
 ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const ob::State* goal,
                                                  const ob::PlannerTerminationCondition& ptc) {
-  const auto& body =
-      *dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
-  const RigidBodyWorkspace& workspace = body.rigidBodyWorkspace();
-  cspace_ = std::make_unique<CertifiedCSpace>(
-      workspace,
-      se2CellGrid(workspace.workspace, resolution_.positionCells, resolution_.thetaCells), cache_);
   counts_.certified = true;
-
-  certifiedSearch_ = std::make_unique<CertifiedSearch>(
-      si_, *cspace_, body, *potential_, maxRefinement_, proofAfter_, proofOnStall_, cspaceNf1_);
-  // Start and goal placed; then the potential, then the search.
-  std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
-  if (!found) {
-    validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
-    const auto prepareStart = Clock::now();
-    const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
-    counts_.potentialSeconds += secondsSince(prepareStart);
-    found = prepared ? certifiedSearch_->run(ptc) : SearchAnswer::TimeLimit;
+  std::optional<SearchAnswer> found;
+  // Most queries have a path a grid half as fine finds at an eighth of the cells: look there
+  // first, briefly. Its FULL cells are as sound as the full grid's, so a proof there holds too.
+  // Its C-space NF1 floods an eighth of the cells too: a stalled search asks for it sooner.
+  if (const auto coarse = coarseResolution()) {
+    const auto potentialStart = Clock::now();
+    if (!coarsePotential_) coarsePotential_ = choosePotential(std::max(8u, bitmapCells_ / 2));
+    counts_.potentialSeconds += secondsSince(potentialStart);
+    const SearchAnswer first = searchCertified(*coarse, coarsePotential_, 0, coarseFirst_,
+                                               (proofOnStall_ + 1) / 2, start, goal, ptc);
+    counts_.coarseExpanded = counts_.expanded;
+    if (first != SearchAnswer::DepthLimit && first != SearchAnswer::ExpansionLimit) {
+      counts_.coarseAnswered = true;
+      found = first;
+    }
   }
-  const CertifiedCSpace::Stats& built = cspace_->stats();
-  counts_.cspaceSeconds = built.seconds;
-  counts_.layersBuilt = built.layersBuilt;
-  counts_.layersReused = built.layersReused;
-  counts_.fullCells = built.fullCells;
-  counts_.emptyCells = built.emptyCells;
-  counts_.mixedCells = built.mixedCells;
-  counts_.cellsClassified = built.cellsClassified;
-  const SearchCounts& c = certifiedSearch_->counts();
-  counts_.expanded = c.expanded;
-  counts_.reached = c.reached;
-  counts_.validityChecks = c.validityChecks + (validity_ ? validity_->checks() : 0) +
-                           (bubbles_ ? bubbles_->clearances() : 0);
-  counts_.motionChecks += c.motionChecks;
-  counts_.freeMoves = c.freeMoves;
-  counts_.splits = c.splits;
-  counts_.deepestLevel = c.deepestLevel;
-  counts_.distanceCells = c.distanceCells;
-  counts_.provedByDistance = c.provedByDistance;
+  if (!found) {
+    const auto potentialStart = Clock::now();
+    if (!finePotential_ && !customPotential_) finePotential_ = choosePotential(bitmapCells_);
+    counts_.potentialSeconds += secondsSince(potentialStart);
+    found = searchCertified(resolution_, customPotential_ ? customPotential_ : finePotential_,
+                            maxRefinement_, 0, proofOnStall_, start, goal, ptc);
+  }
+  if (validity_) counts_.validityChecks += validity_->checks();
   switch (*found) {
     case SearchAnswer::Solved: {
       std::vector<ob::State*> states;
@@ -305,10 +309,59 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
       counts_.timeLimit = true;
       break;
     case SearchAnswer::DepthLimit:
+    case SearchAnswer::ExpansionLimit:
       break;
   }
   answer_ = PotentialFieldAnswer::NotFoundAtResolution;
   return ob::PlannerStatus::TIMEOUT;
+}
+
+SearchAnswer PotentialField::searchCertified(const GridResolution& resolution,
+                                             const GridPotentialPtr& potential,
+                                             unsigned maxRefinement, std::uint64_t expansionLimit,
+                                             unsigned proofOnStall, const ob::State* start,
+                                             const ob::State* goal,
+                                             const ob::PlannerTerminationCondition& ptc) {
+  const auto& body =
+      *dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
+  const RigidBodyWorkspace& workspace = body.rigidBodyWorkspace();
+  certifiedSearch_.reset();  // it refers to the space about to be replaced
+  cspace_ = std::make_unique<CertifiedCSpace>(
+      workspace, se2CellGrid(workspace.workspace, resolution.positionCells, resolution.thetaCells),
+      cache_);
+  potential_ = potential;
+  certifiedSearch_ =
+      std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_, maxRefinement,
+                                        proofAfter_, proofOnStall, cspaceNf1_, expansionLimit);
+  // Start and goal placed; then the potential, then the search.
+  std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
+  if (!found) {
+    if (!validity_) validity_ = std::make_unique<CellValidity>(*grid_, *si_, start);
+    const auto prepareStart = Clock::now();
+    const bool prepared = potential_->prepare(*grid_, si_, *validity_, goal, ptc);
+    counts_.potentialSeconds += secondsSince(prepareStart);
+    found = prepared ? certifiedSearch_->run(ptc) : SearchAnswer::TimeLimit;
+  }
+  // The space's classes are the last search's; the work is the solve's, every search's.
+  const CertifiedCSpace::Stats& built = cspace_->stats();
+  counts_.cspaceSeconds += built.seconds;
+  counts_.layersBuilt += built.layersBuilt;
+  counts_.layersReused += built.layersReused;
+  counts_.fullCells = built.fullCells;
+  counts_.emptyCells = built.emptyCells;
+  counts_.mixedCells = built.mixedCells;
+  counts_.cellsClassified += built.cellsClassified;
+  const SearchCounts& c = certifiedSearch_->counts();
+  counts_.expanded += c.expanded;
+  counts_.reached = c.reached;  // the tree getPlannerData gives: the last search's
+  counts_.validityChecks += c.validityChecks;
+  counts_.motionChecks += c.motionChecks;
+  counts_.freeMoves += c.freeMoves;
+  counts_.splits += c.splits;
+  counts_.deepestLevel = c.deepestLevel;
+  counts_.distanceCells = c.distanceCells;
+  counts_.provedByDistance = c.provedByDistance;
+  return *found;
 }
 
 ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::State* goal,

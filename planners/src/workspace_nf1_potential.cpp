@@ -139,9 +139,11 @@ bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformation
 
 double WorkspaceNf1Potential::value(std::size_t, const ob::State* state) const {
   const Pose2 pose = poseOf(state);
+  // One rotation for every control point (this runs for every cell the search meets).
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   double sum = 0.0, low = std::numeric_limits<double>::infinity(), high = 0.0;
   for (std::size_t i = 0; i < fields_.size(); ++i) {
-    const std::uint32_t raw = fields_[i].at(transformPoint(pose, controlPoints_[i]));
+    const std::uint32_t raw = fields_[i].at(pose.position() + rotate(controlPoints_[i], c, s));
     const double v = raw == Nf1Field::kUnreached ? unreachedPenalty_[i] : static_cast<double>(raw);
     sum += v;
     low = std::min(low, v);

@@ -207,8 +207,9 @@ TEST(BenchCommand, OnlyWarmSuitesReuseTheCSpaceAcrossRuns) {
         "from runs').fetchone()\n"
         "print(r[0] > 0, r[1], r[2])\n");
     // The proof of this infeasible step builds the fixed obstacles' layer and one per other
-    // object in the first run; a warm suite builds none after it.
-    EXPECT_EQ(reused, warm ? "True 3 3\n" : "False 9 3\n") << reused;
+    // object in the first run, at half resolution (pf's first look) and at full; a warm suite
+    // builds none after it.
+    EXPECT_EQ(reused, warm ? "True 6 3\n" : "False 18 3\n") << reused;
     std::ifstream report(fs::path(out) / "report.md");
     std::stringstream text;
     text << report.rdbuf();

@@ -196,6 +196,85 @@ TEST(PotentialField, ProvesTheInfeasibleStepsOfThePapersScene) {
   EXPECT_TRUE(runPf(q, 60.0).planner->provedInfeasible());
 }
 
+// The first look at half resolution: 32 x 32 x 16 cells for the default 64 x 64 x 32 (the class
+// counts are those of the grid rasterised for a proof).
+constexpr std::uint64_t kHalfResolutionCells = 32 * 32 * 16, kFullResolutionCells = 64 * 64 * 32;
+
+std::uint64_t classifiedCells(const PotentialField::Counts& c) {
+  return c.fullCells + c.mixedCells + c.emptyCells;
+}
+
+TEST(PotentialField, AFirstLookAtHalfResolutionFindsAnOpenPath) {
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_2");
+  const PfRun first = runPf(q);
+  ASSERT_EQ(first.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *first.path);
+  const auto& c = first.planner->counts();
+  EXPECT_TRUE(c.coarseAnswered);
+  EXPECT_GT(c.coarseExpanded, 0u);
+  EXPECT_LE(c.coarseExpanded, first.planner->getCoarseFirst());
+  EXPECT_EQ(c.coarseExpanded, c.expanded);  // the full grid never ran
+
+  // Off, the full grid answers alone.
+  const PfRun full =
+      runPf(q, 30.0, [](PotentialField& pf) { pf.params().setParam("coarse_first", "0"); });
+  ASSERT_EQ(full.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *full.path);
+  EXPECT_FALSE(full.planner->counts().coarseAnswered);
+  EXPECT_EQ(full.planner->counts().coarseExpanded, 0u);
+}
+
+TEST(PotentialField, AFirstLookThatRunsOutHandsTheQueryToTheFullGrid) {
+  // A budget of 4 expansions cannot cross koga1992's workspace: the full grid finds the path.
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_3");
+  const PfRun run = runPf(q, 30.0, [](PotentialField& pf) { pf.setCoarseFirst(4); });
+  ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *run.path);
+  const auto& c = run.planner->counts();
+  EXPECT_FALSE(c.coarseAnswered);
+  EXPECT_EQ(c.coarseExpanded, 4u);
+  EXPECT_GT(c.expanded, c.coarseExpanded);
+  // The tree the planner data gives is the full grid's search.
+  ob::PlannerData data(q.si);
+  run.planner->getPlannerData(data);
+  EXPECT_EQ(data.numVertices(), c.reached);
+}
+
+TEST(PotentialField, ProofsComeFromWhicheverLookDecides) {
+  // The walled goal is sealed at half resolution already: the first look's proof is the answer.
+  const auto walled = test::makeObjectQuery("tests/data/scenes/walled_goal.yaml", "puck");
+  const PfRun sealed = runPf(walled, 30.0);
+  EXPECT_TRUE(sealed.planner->provedInfeasible());
+  EXPECT_TRUE(sealed.planner->counts().coarseAnswered);
+  EXPECT_EQ(classifiedCells(sealed.planner->counts()), kHalfResolutionCells);
+  // koga1992's OBJ_3, the others at their goals: half resolution cannot tell the dead end's
+  // mouth from a passage, so the full grid proves it, after the whole budget of the first look.
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_3", true);
+  const PfRun run = runPf(q, 60.0);
+  EXPECT_TRUE(run.planner->provedInfeasible());
+  EXPECT_FALSE(run.planner->counts().coarseAnswered);
+  EXPECT_EQ(run.planner->counts().coarseExpanded, run.planner->getCoarseFirst());
+  EXPECT_EQ(classifiedCells(run.planner->counts()), kFullResolutionCells);
+}
+
+TEST(PotentialField, NoFirstLookBelowSixteenPositionCellsOrWithACustomPotential) {
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_2");
+  const PfRun coarse = runPf(q, 30.0, [](PotentialField& pf) {
+    pf.setPositionCells(12);
+    pf.setThetaCells(16);
+  });
+  EXPECT_EQ(coarse.planner->counts().coarseExpanded, 0u);
+  const auto& body =
+      dynamic_cast<const RigidBodyWorkspaceProvider&>(*q.si->getStateValidityChecker());
+  const PfRun custom = runPf(q, 30.0, [&](PotentialField& pf) {
+    pf.setPotential(std::make_shared<WorkspaceNf1Potential>(body.rigidBodyWorkspace(), 128,
+                                                            Arbitration::Sum, 0.1, true));
+  });
+  ASSERT_EQ(custom.status, ob::PlannerStatus::EXACT_SOLUTION);
+  expectValidPath(q, *custom.path);
+  EXPECT_EQ(custom.planner->counts().coarseExpanded, 0u);
+}
+
 TEST(PotentialField, ExhaustingAnUncertifiedGridIsNoProof) {
   // Checking cell centres only, as Barraquand and Latombe do, says nothing between the centres:
   // the same walled goal is "not found at this resolution", never "proved infeasible". The

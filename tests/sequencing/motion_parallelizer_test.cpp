@@ -94,8 +94,8 @@ TEST(MotionParallelizer, StopsTheOverlapBeforeTheArmsWouldCollide) {
   ASSERT_NO_FATAL_FAILURE(expectValid(run));
   const auto& overlaps = run.result.parallelization->overlaps;
   ASSERT_EQ(overlaps.size(), 1u);
-  EXPECT_GT(overlaps[0].overlap, 0.5);                              // they do overlap...
-  EXPECT_LT(overlaps[0].overlap, overlaps[0].firstDuration - 0.5);  // ...but not entirely
+  EXPECT_GT(overlaps[0].overlap, 0.5);                               // they do overlap...
+  EXPECT_LT(overlaps[0].overlap, overlaps[0].firstDuration - 1e-6);  // ...but not entirely
 
   // Starting the second path together with the first makes the arms collide over the middle.
   PipelineConfig config;

@@ -35,9 +35,13 @@ inline double angleDifference(double from, double to) {
   return wrapAngle(to - from);
 }
 
-inline Vec2 rotate(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+/// `v` turned by the angle whose cosine and sine are `c` and `s` (one sincos, many points).
+inline Vec2 rotate(const Vec2& v, double c, double s) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+inline Vec2 rotate(const Vec2& v, double angle) {
+  return rotate(v, std::cos(angle), std::sin(angle));
 }
 
 /// Cross product z-component of two planar vectors.

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,7 @@ class CertifiedSearch;
 class CellValidity;
 class ClearanceBubbles;
 class GridSearch;
+enum class SearchAnswer;
 
 /// What the last solve concluded.
 enum class PotentialFieldAnswer {
@@ -108,6 +110,12 @@ class PotentialField : public ompl::base::Planner {
   /// the workspace potential, which the C-space NF1 built with the proof gets it out of); 0: off.
   void setProofOnStall(unsigned expansions) { proofOnStall_ = expansions; }
   unsigned getProofOnStall() const { return proofOnStall_; }
+  /// Certified search with the built-in workspace potential: a first look at half the resolution
+  /// (position, theta and bitmap cells halved, no refinement) for at most this many expansions.
+  /// Its path or proof is the answer (a proof holds at any resolution); else the full grid is
+  /// searched. 0: off.
+  void setCoarseFirst(unsigned expansions) { coarseFirst_ = expansions; }
+  unsigned getCoarseFirst() const { return coarseFirst_; }
   /// `grid_nf1` only: expand this many cells on the state-space distance before building the NF1
   /// (which checks every reachable cell first); 0 builds it at once.
   void setDistanceFirst(unsigned expansions) { distanceFirst_ = expansions; }
@@ -140,8 +148,8 @@ class PotentialField : public ompl::base::Planner {
 
   /// What the last solve did, for reports and benchmarks.
   struct Counts {
-    std::uint64_t expanded = 0;         // cells taken off the open list and entered
-    std::uint64_t reached = 0;          // cells entered (the search tree's vertices)
+    std::uint64_t expanded = 0;         // cells taken off the open list and entered, every search
+    std::uint64_t reached = 0;          // cells the last search entered (its tree's vertices)
     std::uint64_t validityChecks = 0;   // isValid calls and clearances worked out
     std::uint64_t motionChecks = 0;     // checkMotion calls
     std::uint64_t motionsRecalled = 0;  // moves a later search knew from an earlier one's checks
@@ -159,6 +167,8 @@ class PotentialField : public ompl::base::Planner {
     bool provedByDistance = false;       // the proof was the C-space NF1's wave missing the start
     std::uint64_t cellsCertified = 0;    // cells valid inside a clearance bubble, unchecked
     std::uint64_t motionsCertified = 0;  // moves free inside clearance bubbles, unchecked
+    std::uint64_t coarseExpanded = 0;    // cells the first look at half resolution expanded
+    bool coarseAnswered = false;         // the answer came from that first look
   };
   const Counts& counts() const { return counts_; }
   std::uint64_t expandedCells() const { return counts_.expanded; }
@@ -170,11 +180,19 @@ class PotentialField : public ompl::base::Planner {
  protected:
   /// The potential `auto` or the configured name stands for here; throws when it cannot work.
   std::string potentialKind() const;
-  GridPotentialPtr choosePotential() const;
+  GridPotentialPtr choosePotential(unsigned bitmapCells) const;
+  /// The first look's resolution, when it applies to this space and configuration.
+  std::optional<GridResolution> coarseResolution() const;
   std::vector<bool> valuesTheCheckerIgnores() const;
   ompl::base::PlannerStatus solveCertified(const ompl::base::State* start,
                                            const ompl::base::State* goal,
                                            const ompl::base::PlannerTerminationCondition& ptc);
+  /// One certified search on `resolution` (its counts added to the solve's).
+  SearchAnswer searchCertified(const GridResolution& resolution, const GridPotentialPtr& potential,
+                               unsigned maxRefinement, std::uint64_t expansionLimit,
+                               unsigned proofOnStall, const ompl::base::State* start,
+                               const ompl::base::State* goal,
+                               const ompl::base::PlannerTerminationCondition& ptc);
   ompl::base::PlannerStatus solveOnGrid(const ompl::base::State* start,
                                         const ompl::base::State* goal,
                                         const ompl::base::PlannerTerminationCondition& ptc);
@@ -193,11 +211,14 @@ class PotentialField : public ompl::base::Planner {
   unsigned maxRefinement_{5};
   unsigned proofAfter_{128};
   unsigned proofOnStall_{32};
+  unsigned coarseFirst_{256};
   unsigned distanceFirst_{64};
   bool keepCache_{false};
 
   GridPotentialPtr customPotential_;
-  GridPotentialPtr potential_;
+  GridPotentialPtr potential_;  // the one the last search used
+  // The certified search's built-in potentials, for the full grid and the first look.
+  GridPotentialPtr finePotential_, coarsePotential_;
   std::unique_ptr<StateGrid> grid_;
   std::shared_ptr<CSpaceCache> cache_;
   // The last solve's search and what it searched, kept for getPlannerData.
