@@ -32,7 +32,7 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
                                  const RigidBodyWorkspaceProvider& body,
                                  const GridPotential& potential, unsigned maxLevel,
                                  std::uint64_t proofAfter, std::uint64_t proofOnStall,
-                                 bool cspaceNf1, std::uint64_t expansionLimit)
+                                 bool cspaceNf1, std::uint64_t budget)
     : si_(si),
       space_(space),
       body_(body),
@@ -40,7 +40,7 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
       maxLevel_(std::min(maxLevel, CellKey::kMaxLevel)),
       proofAfter_(proofAfter),
       proofOnStall_(proofOnStall),
-      expansionLimit_(expansionLimit),
+      budget_(budget),
       cspaceNf1_(cspaceNf1),
       constrained_(body.rigidBodyWorkspace().hasConstraints),
       tree_(space.grid()),
@@ -377,6 +377,8 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       if (!tree_.isLeaf(entry.cell) || (flagsOf(entry.cell) & kReached)) continue;
       if (!centreValid(entry.cell) || !motionValid(entry)) {
         flags(entry.cell) |= kRejected;
+        ++counts_.refused;
+        if (budget_ > 0 && counts_.refused >= budget_) return SearchAnswer::BudgetSpent;
         flags(entry.cell) &= static_cast<std::uint8_t>(~kQueued);
         if (classOf(entry.cell) == CellClass::Mixed) {
           refused_.push_back({entry.potential, entry.order, entry.cell});
@@ -400,8 +402,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
         tracePath(entry.cell, false);
         return SearchAnswer::Solved;
       }
-      if (expansionLimit_ > 0 && counts_.expanded >= expansionLimit_)
-        return SearchAnswer::ExpansionLimit;
+      if (budget_ > 0 && counts_.expanded >= budget_) return SearchAnswer::BudgetSpent;
       expand(entry.cell, false);
     }
     // The open list ran dry: the first time, or with splits since, connectivity may tell.

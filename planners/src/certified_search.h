@@ -27,8 +27,8 @@
 
 namespace mamp::planners {
 
-/// DepthLimit: nothing left to refine; ExpansionLimit: the search's own budget of expansions.
-enum class SearchAnswer { Solved, ProvedInfeasible, TimeLimit, DepthLimit, ExpansionLimit };
+/// DepthLimit: nothing left to refine; BudgetSpent: the search's own budget (below) is spent.
+enum class SearchAnswer { Solved, ProvedInfeasible, TimeLimit, DepthLimit, BudgetSpent };
 
 struct SearchCounts {
   std::uint64_t expanded = 0;        // leaves taken off the open list and entered
@@ -36,6 +36,7 @@ struct SearchCounts {
   std::uint64_t validityChecks = 0;  // SpaceInformation::isValid calls on MIXED centres
   std::uint64_t motionChecks = 0;    // SpaceInformation::checkMotion calls
   std::uint64_t freeMoves = 0;       // moves between EMPTY leaves taken without a check
+  std::uint64_t refused = 0;         // leaves whose centre or move failed its check
   std::uint64_t splits = 0;          // leaves split into eight
   unsigned rounds = 0;               // refinement rounds
   unsigned proofs = 0;               // connectivity tests run
@@ -49,7 +50,7 @@ class CertifiedSearch {
   CertifiedSearch(const ompl::base::SpaceInformationPtr& si, CertifiedCSpace& space,
                   const RigidBodyWorkspaceProvider& body, const GridPotential& potential,
                   unsigned maxLevel, std::uint64_t proofAfter, std::uint64_t proofOnStall,
-                  bool cspaceNf1 = true, std::uint64_t expansionLimit = 0);
+                  bool cspaceNf1 = true, std::uint64_t budget = 0);
   ~CertifiedSearch();
   CertifiedSearch(const CertifiedSearch&) = delete;
   CertifiedSearch& operator=(const CertifiedSearch&) = delete;
@@ -130,9 +131,11 @@ class CertifiedSearch {
   const RigidBodyWorkspaceProvider& body_;
   const GridPotential& potential_;
   unsigned maxLevel_;
-  std::uint64_t proofAfter_;      // a search this large without a path first asks for a proof
-  std::uint64_t proofOnStall_;    // ... and one this long without lowering its least potential
-  std::uint64_t expansionLimit_;  // the search gives up after this many expansions (0: never)
+  std::uint64_t proofAfter_;    // a search this large without a path first asks for a proof
+  std::uint64_t proofOnStall_;  // ... and one this long without lowering its least potential
+  // The search gives up after this many expansions, or this many refusals (a grid too coarse
+  // for the passages refuses cell after cell); 0: never.
+  std::uint64_t budget_;
   double lowestExpanded_ = std::numeric_limits<double>::infinity();
   std::uint64_t sinceLowered_ = 0;  // expansions since the least potential expanded fell
   bool cspaceNf1_;                  // order by the C-space NF1 once a proof found no answer

@@ -275,7 +275,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
     const SearchAnswer first = searchCertified(*coarse, coarsePotential_, 0, coarseFirst_,
                                                (proofOnStall_ + 1) / 2, start, goal, ptc);
     counts_.coarseExpanded = counts_.expanded;
-    if (first != SearchAnswer::DepthLimit && first != SearchAnswer::ExpansionLimit) {
+    if (first != SearchAnswer::DepthLimit && first != SearchAnswer::BudgetSpent) {
       counts_.coarseAnswered = true;
       found = first;
     }
@@ -309,7 +309,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
       counts_.timeLimit = true;
       break;
     case SearchAnswer::DepthLimit:
-    case SearchAnswer::ExpansionLimit:
+    case SearchAnswer::BudgetSpent:
       break;
   }
   answer_ = PotentialFieldAnswer::NotFoundAtResolution;
@@ -318,7 +318,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
 
 SearchAnswer PotentialField::searchCertified(const GridResolution& resolution,
                                              const GridPotentialPtr& potential,
-                                             unsigned maxRefinement, std::uint64_t expansionLimit,
+                                             unsigned maxRefinement, std::uint64_t budget,
                                              unsigned proofOnStall, const ob::State* start,
                                              const ob::State* goal,
                                              const ob::PlannerTerminationCondition& ptc) {
@@ -332,7 +332,7 @@ SearchAnswer PotentialField::searchCertified(const GridResolution& resolution,
   potential_ = potential;
   certifiedSearch_ =
       std::make_unique<CertifiedSearch>(si_, *cspace_, body, *potential_, maxRefinement,
-                                        proofAfter_, proofOnStall, cspaceNf1_, expansionLimit);
+                                        proofAfter_, proofOnStall, cspaceNf1_, budget);
   // Start and goal placed; then the potential, then the search.
   std::optional<SearchAnswer> found = certifiedSearch_->begin(start, goal, ptc);
   if (!found) {

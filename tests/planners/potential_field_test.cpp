@@ -248,12 +248,14 @@ TEST(PotentialField, ProofsComeFromWhicheverLookDecides) {
   EXPECT_TRUE(sealed.planner->counts().coarseAnswered);
   EXPECT_EQ(classifiedCells(sealed.planner->counts()), kHalfResolutionCells);
   // koga1992's OBJ_3, the others at their goals: half resolution cannot tell the dead end's
-  // mouth from a passage, so the full grid proves it, after the whole budget of the first look.
+  // mouth from a passage, so the full grid proves it. The first look gives up early: the mouth
+  // refuses cell after cell, and its refusals spend the budget before its expansions do.
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_3", true);
   const PfRun run = runPf(q, 60.0);
   EXPECT_TRUE(run.planner->provedInfeasible());
   EXPECT_FALSE(run.planner->counts().coarseAnswered);
-  EXPECT_EQ(run.planner->counts().coarseExpanded, run.planner->getCoarseFirst());
+  EXPECT_GT(run.planner->counts().coarseExpanded, 0u);
+  EXPECT_LT(run.planner->counts().coarseExpanded, run.planner->getCoarseFirst());
   EXPECT_EQ(classifiedCells(run.planner->counts()), kFullResolutionCells);
 }
 

@@ -111,9 +111,9 @@ class PotentialField : public ompl::base::Planner {
   void setProofOnStall(unsigned expansions) { proofOnStall_ = expansions; }
   unsigned getProofOnStall() const { return proofOnStall_; }
   /// Certified search with the built-in workspace potential: a first look at half the resolution
-  /// (position, theta and bitmap cells halved, no refinement) for at most this many expansions.
-  /// Its path or proof is the answer (a proof holds at any resolution); else the full grid is
-  /// searched. 0: off.
+  /// (position, theta and bitmap cells halved, no refinement) for at most this many expansions,
+  /// and as many cells refused by their checks. Its path or proof is the answer (a proof holds at
+  /// any resolution); else the full grid is searched. 0: off.
   void setCoarseFirst(unsigned expansions) { coarseFirst_ = expansions; }
   unsigned getCoarseFirst() const { return coarseFirst_; }
   /// `grid_nf1` only: expand this many cells on the state-space distance before building the NF1
@@ -189,9 +189,8 @@ class PotentialField : public ompl::base::Planner {
                                            const ompl::base::PlannerTerminationCondition& ptc);
   /// One certified search on `resolution` (its counts added to the solve's).
   SearchAnswer searchCertified(const GridResolution& resolution, const GridPotentialPtr& potential,
-                               unsigned maxRefinement, std::uint64_t expansionLimit,
-                               unsigned proofOnStall, const ompl::base::State* start,
-                               const ompl::base::State* goal,
+                               unsigned maxRefinement, std::uint64_t budget, unsigned proofOnStall,
+                               const ompl::base::State* start, const ompl::base::State* goal,
                                const ompl::base::PlannerTerminationCondition& ptc);
   ompl::base::PlannerStatus solveOnGrid(const ompl::base::State* start,
                                         const ompl::base::State* goal,
