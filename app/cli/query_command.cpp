@@ -130,9 +130,11 @@ class QueryCommand : public Command {
         std::cout << "; ordered by the C-space NF1 after the first proof (" << pf.distanceCells
                   << " cells)";
       std::cout << "\n";
-      // The cells above are the grid that answered: the first look's when it did.
+      // The classes above are the grid that answered (the first look's when it did); the work is
+      // both looks'.
       if (pf.coarseExpanded > 0)
-        std::cout << "first    " << pf.coarseExpanded << " cells expanded at half resolution; "
+        std::cout << "first    " << pf.coarseExpanded << " cells expanded and " << pf.coarseRefused
+                  << " refused at half resolution; "
                   << (pf.coarseAnswered ? "that answered" : "then the full grid") << "\n";
     }
 

@@ -340,7 +340,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
   setParent(startLeaf_, startLeaf_, true);
   counts_.reached = 1;
   ++counts_.expanded;
-  ++coarseExpanded_;
+  ++levelZeroEntered_;
   if (tryGoal(startLeaf_, true)) {
     tracePath(startLeaf_, true);
     return SearchAnswer::Solved;
@@ -352,6 +352,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
   for (;;) {
     while (!open_.empty()) {
       if ((++pops & 63u) == 0 && ptc) return SearchAnswer::TimeLimit;
+      if (budget_ > 0 && counts_.expanded >= budget_) return SearchAnswer::BudgetSpent;
       // A refused leaf closer to the goal than anything open: the search is about to climb out
       // of a well of the potential, so look finer where it was refused, as long as splitting
       // (eight classifications a split) has cost no more than expanding cells of the coarse
@@ -361,7 +362,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       // Refining is for when a path may exist: only after the first connectivity test.
       const bool eager = provedOnce_ && !refused_.empty() &&
                          refused_.front().potential < open_.front().potential &&
-                         8 * (counts_.splits + 1) <= coarseExpanded_;
+                         8 * (counts_.splits + 1) <= levelZeroEntered_;
       const bool stalled = proofOnStall_ > 0 && sinceLowered_ >= proofOnStall_;
       if (!provedOnce_ && (counts_.expanded >= proofAfter_ || stalled)) {
         if (const auto answer = tryProof(ptc)) return *answer;
@@ -397,12 +398,11 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       setParent(entry.cell, entry.parent, entry.fromRoot);
       ++counts_.reached;
       ++counts_.expanded;
-      if (entry.cell.level() == 0) ++coarseExpanded_;
+      if (entry.cell.level() == 0) ++levelZeroEntered_;
       if (tryGoal(entry.cell, false)) {
         tracePath(entry.cell, false);
         return SearchAnswer::Solved;
       }
-      if (budget_ > 0 && counts_.expanded >= budget_) return SearchAnswer::BudgetSpent;
       expand(entry.cell, false);
     }
     // The open list ran dry: the first time, or with splits since, connectivity may tell.

@@ -36,7 +36,7 @@ struct SearchCounts {
   std::uint64_t validityChecks = 0;  // SpaceInformation::isValid calls on MIXED centres
   std::uint64_t motionChecks = 0;    // SpaceInformation::checkMotion calls
   std::uint64_t freeMoves = 0;       // moves between EMPTY leaves taken without a check
-  std::uint64_t refused = 0;         // leaves whose centre or move failed its check
+  std::uint64_t refused = 0;         // entries whose centre or move failed (once per offer)
   std::uint64_t splits = 0;          // leaves split into eight
   unsigned rounds = 0;               // refinement rounds
   unsigned proofs = 0;               // connectivity tests run
@@ -140,8 +140,8 @@ class CertifiedSearch {
   std::uint64_t sinceLowered_ = 0;  // expansions since the least potential expanded fell
   bool cspaceNf1_;                  // order by the C-space NF1 once a proof found no answer
   std::unique_ptr<CSpaceDistance> distance_;
-  bool distanceTried_ = false;        // built once at most, even when a limit stopped it
-  std::uint64_t coarseExpanded_ = 0;  // level-0 leaves entered: the budget for eager splits
+  bool distanceTried_ = false;          // built once at most, even when a limit stopped it
+  std::uint64_t levelZeroEntered_ = 0;  // level-0 leaves entered: the budget for eager splits
   bool constrained_;
   CellTree tree_;
   ZeroedBytes levelZeroFlags_;

@@ -147,8 +147,8 @@ void PotentialField::setup() {
 
 void PotentialField::clear() {
   ob::Planner::clear();
+  certifiedSearch_.reset();  // before the space it refers to
   cspace_.reset();
-  certifiedSearch_.reset();
   gridSearch_.reset();
   validity_.reset();
   bubbles_.reset();
@@ -210,8 +210,8 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   goal->sampleGoal(goalState.state);
   if (!si_->isValid(goalState.state)) return ob::PlannerStatus::INVALID_GOAL;
 
+  certifiedSearch_.reset();  // before the space it refers to
   cspace_.reset();
-  certifiedSearch_.reset();
   gridSearch_.reset();
   validity_.reset();
   bubbles_.reset();
@@ -226,10 +226,16 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
       dynamic_cast<const RigidBodyWorkspaceProvider*>(si_->getStateValidityChecker().get());
   const bool se2 = si_->getStateSpace()->getType() == ob::STATE_SPACE_SE2;
   if (certified_ && rigid && se2) return solveCertified(start, goalState.state, ptc);
-  const auto potentialStart = Clock::now();
-  if (!potential_) potential_ = customPotential_ ? customPotential_ : choosePotential(bitmapCells_);
-  counts_.potentialSeconds = secondsSince(potentialStart);
+  potential_ = fullResolutionPotential();
   return solveOnGrid(start, goalState.state, ptc);
+}
+
+GridPotentialPtr PotentialField::fullResolutionPotential() {
+  if (customPotential_) return customPotential_;
+  const auto begin = Clock::now();
+  if (!finePotential_) finePotential_ = choosePotential(bitmapCells_);
+  counts_.potentialSeconds += secondsSince(begin);
+  return finePotential_;
 }
 
 std::optional<GridResolution> PotentialField::coarseResolution() const {
@@ -269,24 +275,25 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   // first, briefly. Its FULL cells are as sound as the full grid's, so a proof there holds too.
   // Its C-space NF1 floods an eighth of the cells too: a stalled search asks for it sooner.
   if (const auto coarse = coarseResolution()) {
-    const auto potentialStart = Clock::now();
+    const auto begin = Clock::now();
     if (!coarsePotential_) coarsePotential_ = choosePotential(std::max(8u, bitmapCells_ / 2));
-    counts_.potentialSeconds += secondsSince(potentialStart);
-    const SearchAnswer first = searchCertified(*coarse, coarsePotential_, 0, coarseFirst_,
-                                               (proofOnStall_ + 1) / 2, start, goal, ptc);
+    counts_.potentialSeconds += secondsSince(begin);
+    const unsigned halfStall = proofOnStall_ / 2 + proofOnStall_ % 2;
+    const SearchAnswer first =
+        searchCertified(*coarse, coarsePotential_, 0, coarseFirst_, halfStall, start, goal, ptc);
     counts_.coarseExpanded = counts_.expanded;
-    if (first != SearchAnswer::DepthLimit && first != SearchAnswer::BudgetSpent) {
-      counts_.coarseAnswered = true;
+    counts_.coarseRefused = certifiedSearch_->counts().refused;
+    counts_.coarseAnswered =
+        first == SearchAnswer::Solved || first == SearchAnswer::ProvedInfeasible;
+    // A time limit ends the solve; the full grid only takes over a look that gave up.
+    if (first != SearchAnswer::DepthLimit && first != SearchAnswer::BudgetSpent)
       found = first;
-    }
+    else if (ptc)
+      found = SearchAnswer::TimeLimit;
   }
-  if (!found) {
-    const auto potentialStart = Clock::now();
-    if (!finePotential_ && !customPotential_) finePotential_ = choosePotential(bitmapCells_);
-    counts_.potentialSeconds += secondsSince(potentialStart);
-    found = searchCertified(resolution_, customPotential_ ? customPotential_ : finePotential_,
-                            maxRefinement_, 0, proofOnStall_, start, goal, ptc);
-  }
+  if (!found)
+    found = searchCertified(resolution_, fullResolutionPotential(), maxRefinement_, 0,
+                            proofOnStall_, start, goal, ptc);
   if (validity_) counts_.validityChecks += validity_->checks();
   switch (*found) {
     case SearchAnswer::Solved: {
@@ -354,6 +361,7 @@ SearchAnswer PotentialField::searchCertified(const GridResolution& resolution,
   const SearchCounts& c = certifiedSearch_->counts();
   counts_.expanded += c.expanded;
   counts_.reached = c.reached;  // the tree getPlannerData gives: the last search's
+  counts_.refused += c.refused;
   counts_.validityChecks += c.validityChecks;
   counts_.motionChecks += c.motionChecks;
   counts_.freeMoves += c.freeMoves;

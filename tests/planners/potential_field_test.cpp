@@ -256,16 +256,30 @@ TEST(PotentialField, ProofsComeFromWhicheverLookDecides) {
   EXPECT_FALSE(run.planner->counts().coarseAnswered);
   EXPECT_GT(run.planner->counts().coarseExpanded, 0u);
   EXPECT_LT(run.planner->counts().coarseExpanded, run.planner->getCoarseFirst());
+  EXPECT_EQ(run.planner->counts().coarseRefused, run.planner->getCoarseFirst());
   EXPECT_EQ(classifiedCells(run.planner->counts()), kFullResolutionCells);
 }
 
-TEST(PotentialField, NoFirstLookBelowSixteenPositionCellsOrWithACustomPotential) {
+TEST(PotentialField, ATimeLimitAtTheFirstLookIsNotFoundAtResolutionNeverAProof) {
+  const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_3", true);
+  const PfRun run = runPf(q, 0.0);
+  EXPECT_EQ(run.status, ob::PlannerStatus::TIMEOUT);
+  EXPECT_EQ(run.planner->answer(), PotentialFieldAnswer::NotFoundAtResolution);
+  EXPECT_TRUE(run.planner->counts().timeLimit);
+  EXPECT_FALSE(run.planner->counts().coarseAnswered);
+  EXPECT_EQ(run.planner->counts().expanded, run.planner->counts().coarseExpanded);
+}
+
+TEST(PotentialField, NoFirstLookBelowSixteenPositionOrEightThetaCellsOrWithACustomPotential) {
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_2");
-  const PfRun coarse = runPf(q, 30.0, [](PotentialField& pf) {
-    pf.setPositionCells(12);
-    pf.setThetaCells(16);
-  });
-  EXPECT_EQ(coarse.planner->counts().coarseExpanded, 0u);
+  for (const auto& [position, theta] : {std::pair{12u, 16u}, std::pair{64u, 6u}}) {
+    const PfRun coarse = runPf(q, 30.0, [&](PotentialField& pf) {
+      pf.setPositionCells(position);
+      pf.setThetaCells(theta);
+    });
+    EXPECT_EQ(coarse.planner->counts().coarseExpanded, 0u) << position << " " << theta;
+    if (coarse.status == ob::PlannerStatus::EXACT_SOLUTION) expectValidPath(q, *coarse.path);
+  }
   const auto& body =
       dynamic_cast<const RigidBodyWorkspaceProvider&>(*q.si->getStateValidityChecker());
   const PfRun custom = runPf(q, 30.0, [&](PotentialField& pf) {

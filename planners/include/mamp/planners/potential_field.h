@@ -112,8 +112,9 @@ class PotentialField : public ompl::base::Planner {
   unsigned getProofOnStall() const { return proofOnStall_; }
   /// Certified search with the built-in workspace potential: a first look at half the resolution
   /// (position, theta and bitmap cells halved, no refinement) for at most this many expansions,
-  /// and as many cells refused by their checks. Its path or proof is the answer (a proof holds at
-  /// any resolution); else the full grid is searched. 0: off.
+  /// and as many refusals (a cell whose check failed, refused once per cell that offers it). Its
+  /// path or proof is the answer (a proof holds at any resolution); else the full grid is
+  /// searched. 0: off.
   void setCoarseFirst(unsigned expansions) { coarseFirst_ = expansions; }
   unsigned getCoarseFirst() const { return coarseFirst_; }
   /// `grid_nf1` only: expand this many cells on the state-space distance before building the NF1
@@ -146,7 +147,9 @@ class PotentialField : public ompl::base::Planner {
   /// True when the last solve proved that no path exists.
   bool provedInfeasible() const { return answer_ == PotentialFieldAnswer::ProvedInfeasible; }
 
-  /// What the last solve did, for reports and benchmarks.
+  /// What the last solve did, for reports and benchmarks. The work is summed over the solve's
+  /// searches (the first look's and the full grid's); the tree (reached), the cell classes, the
+  /// refinement depth and the C-space NF1 are those of the search that ended the solve.
   struct Counts {
     std::uint64_t expanded = 0;         // cells taken off the open list and entered, every search
     std::uint64_t reached = 0;          // cells the last search entered (its tree's vertices)
@@ -167,8 +170,10 @@ class PotentialField : public ompl::base::Planner {
     bool provedByDistance = false;       // the proof was the C-space NF1's wave missing the start
     std::uint64_t cellsCertified = 0;    // cells valid inside a clearance bubble, unchecked
     std::uint64_t motionsCertified = 0;  // moves free inside clearance bubbles, unchecked
+    std::uint64_t refused = 0;           // cells refused by their checks (once per offer)
     std::uint64_t coarseExpanded = 0;    // cells the first look at half resolution expanded
-    bool coarseAnswered = false;         // the answer came from that first look
+    std::uint64_t coarseRefused = 0;     // ... and refused
+    bool coarseAnswered = false;         // its path or proof is the answer
   };
   const Counts& counts() const { return counts_; }
   std::uint64_t expandedCells() const { return counts_.expanded; }
@@ -181,6 +186,8 @@ class PotentialField : public ompl::base::Planner {
   /// The potential `auto` or the configured name stands for here; throws when it cannot work.
   std::string potentialKind() const;
   GridPotentialPtr choosePotential(unsigned bitmapCells) const;
+  /// The built-in potential for the configured resolution (or the custom one), built once.
+  GridPotentialPtr fullResolutionPotential();
   /// The first look's resolution, when it applies to this space and configuration.
   std::optional<GridResolution> coarseResolution() const;
   std::vector<bool> valuesTheCheckerIgnores() const;
