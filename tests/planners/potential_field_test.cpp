@@ -272,12 +272,13 @@ TEST(PotentialField, ATimeLimitAtTheFirstLookIsNotFoundAtResolutionNeverAProof) 
 
 TEST(PotentialField, NoFirstLookBelowSixteenPositionOrEightThetaCellsOrWithACustomPotential) {
   const auto q = test::makeObjectQuery("scenes/koga1992.yaml", "OBJ_2");
-  for (const auto& [position, theta] : {std::pair{12u, 16u}, std::pair{64u, 6u}}) {
+  // A lambda cannot capture structured bindings before C++20 (clang rejects it): plain pairs.
+  for (const auto& cells : {std::pair{12u, 16u}, std::pair{64u, 6u}}) {
     const PfRun coarse = runPf(q, 30.0, [&](PotentialField& pf) {
-      pf.setPositionCells(position);
-      pf.setThetaCells(theta);
+      pf.setPositionCells(cells.first);
+      pf.setThetaCells(cells.second);
     });
-    EXPECT_EQ(coarse.planner->counts().coarseExpanded, 0u) << position << " " << theta;
+    EXPECT_EQ(coarse.planner->counts().coarseExpanded, 0u) << cells.first << " " << cells.second;
     if (coarse.status == ob::PlannerStatus::EXACT_SOLUTION) expectValidPath(q, *coarse.path);
   }
   const auto& body =
