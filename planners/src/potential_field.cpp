@@ -230,12 +230,15 @@ ob::PlannerStatus PotentialField::solve(const ob::PlannerTerminationCondition& p
   return solveOnGrid(start, goalState.state, ptc);
 }
 
-GridPotentialPtr PotentialField::fullResolutionPotential() {
-  if (customPotential_) return customPotential_;
+GridPotentialPtr PotentialField::builtInPotential(GridPotentialPtr& kept, unsigned bitmapCells) {
   const auto begin = Clock::now();
-  if (!finePotential_) finePotential_ = choosePotential(bitmapCells_);
+  if (!kept) kept = choosePotential(bitmapCells);
   counts_.potentialSeconds += secondsSince(begin);
-  return finePotential_;
+  return kept;
+}
+
+GridPotentialPtr PotentialField::fullResolutionPotential() {
+  return customPotential_ ? customPotential_ : builtInPotential(finePotential_, bitmapCells_);
 }
 
 std::optional<GridResolution> PotentialField::coarseResolution() const {
@@ -275,12 +278,11 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   // first, briefly. Its FULL cells are as sound as the full grid's, so a proof there holds too.
   // Its C-space NF1 floods an eighth of the cells too: a stalled search asks for it sooner.
   if (const auto coarse = coarseResolution()) {
-    const auto begin = Clock::now();
-    if (!coarsePotential_) coarsePotential_ = choosePotential(std::max(8u, bitmapCells_ / 2));
-    counts_.potentialSeconds += secondsSince(begin);
+    const GridPotentialPtr potential =
+        builtInPotential(coarsePotential_, std::max(8u, bitmapCells_ / 2));
     const unsigned halfStall = proofOnStall_ / 2 + proofOnStall_ % 2;
     const SearchAnswer first =
-        searchCertified(*coarse, coarsePotential_, 0, coarseFirst_, halfStall, start, goal, ptc);
+        searchCertified(*coarse, potential, 0, coarseFirst_, halfStall, start, goal, ptc);
     counts_.coarseExpanded = counts_.expanded;
     counts_.coarseRefused = certifiedSearch_->counts().refused;
     counts_.coarseAnswered =

@@ -186,6 +186,9 @@ class PotentialField : public ompl::base::Planner {
   /// The potential `auto` or the configured name stands for here; throws when it cannot work.
   std::string potentialKind() const;
   GridPotentialPtr choosePotential(unsigned bitmapCells) const;
+  /// `kept`, built from the configured potential on a bitmap of `bitmapCells` if still empty (the
+  /// time it takes is the potential's).
+  GridPotentialPtr builtInPotential(GridPotentialPtr& kept, unsigned bitmapCells);
   /// The built-in potential for the configured resolution (or the custom one), built once.
   GridPotentialPtr fullResolutionPotential();
   /// The first look's resolution, when it applies to this space and configuration.
