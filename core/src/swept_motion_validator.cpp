@@ -41,6 +41,36 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
   return true;
 }
 
+bool SweptMotionValidator::checkMotionBisecting(const ob::State* s1, const ob::State* s2) const {
+  if (!si_->isValid(s2)) {
+    ++invalid_;
+    return false;
+  }
+  const unsigned int n = stepCount(s1, s2);
+  // Open intervals (low, high) of step indices, widest first: each index 1..n-1 is the middle
+  // of exactly one of them.
+  std::vector<std::pair<unsigned int, unsigned int>> intervals;
+  intervals.reserve(n);
+  if (n > 1) intervals.emplace_back(0, n);
+  ob::State* probe = borrowState();
+  bool valid = true;
+  for (std::size_t next = 0; next < intervals.size() && valid; ++next) {
+    const auto [low, high] = intervals[next];
+    const unsigned int middle = low + (high - low) / 2;
+    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(middle) / n, probe);
+    valid = si_->isValid(probe);
+    if (middle - low > 1) intervals.emplace_back(low, middle);
+    if (high - middle > 1) intervals.emplace_back(middle, high);
+  }
+  returnState(probe);
+  if (!valid) {
+    ++invalid_;
+    return false;
+  }
+  ++valid_;
+  return true;
+}
+
 bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
                                        std::pair<ob::State*, double>& lastValid) const {
   const unsigned int n = stepCount(s1, s2);

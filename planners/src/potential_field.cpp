@@ -254,10 +254,10 @@ std::optional<GridResolution> PotentialField::coarseResolution() const {
 }
 
 bool PotentialField::directlyConnected(const ob::State* start, const ob::State* goal) {
+  const auto* swept = dynamic_cast<const SweptMotionValidator*>(si_->getMotionValidator().get());
   if (bubbles_) {
     // Covering the motion with bubbles may take a quarter as many clearances as the motion
     // check takes states; past that, the check is the cheaper way to an answer.
-    const auto* swept = dynamic_cast<const SweptMotionValidator*>(si_->getMotionValidator().get());
     const unsigned halvings = swept ? std::max(4u, swept->stepCount(start, goal) / 4) : 16u;
     const bool covered = bubbles_->motionSurelyFree(start, goal, halvings);
     counts_.validityChecks = bubbles_->clearances();
@@ -267,7 +267,8 @@ bool PotentialField::directlyConnected(const ob::State* start, const ob::State* 
     }
   }
   ++counts_.motionChecks;
-  return si_->checkMotion(start, goal);
+  // Across the whole world, the obstacle in the way is seldom near the start: bisect.
+  return swept ? swept->checkMotionBisecting(start, goal) : si_->checkMotion(start, goal);
 }
 
 ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const ob::State* goal,

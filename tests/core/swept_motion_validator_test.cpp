@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include "mamp/core/arm_kinematics.h"
 #include "mamp/core/arm_space.h"
@@ -104,6 +105,35 @@ TEST(SweptMotionValidatorTest, ARotationSweepingThroughAPostIsRejected) {
   EXPECT_TRUE(si->checkMotion(from.get(), around.get()));
   // The bound: the bar's end moves 2 * 0.4 = 0.8, so at least 8 steps of 0.1.
   EXPECT_GE(sweptValidator(si)->stepCount(from.get(), to.get()), 8u);
+}
+
+// Bisecting checks the same states in another order, so it must give the same answer on every
+// motion: random motions of the bar among the thin wall and the post, whose contacts last a step
+// or two, so a skipped state would show.
+TEST(SweptMotionValidatorTest, BisectingAgreesWithTheWalkOnRandomMotions) {
+  const auto geometry = wallScene();
+  const auto si = makeObjectSpaceInformation(geometry, 1, {}, SpaceSettings{});
+  const auto validator = sweptValidator(si);
+  ASSERT_TRUE(validator);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(0.5, 9.5), y(0.5, 9.5), theta(-kPi, kPi);
+  State a(si), b(si);
+  int compared = 0, blocked = 0;
+  while (compared < 1000) {
+    setPose(a.get(), {x(rng), y(rng), theta(rng)});
+    setPose(b.get(), {x(rng), y(rng), theta(rng)});
+    if (!si->isValid(a.get())) continue;
+    const bool walked = validator->checkMotion(a.get(), b.get());
+    ASSERT_EQ(validator->checkMotionBisecting(a.get(), b.get()), walked) << "motion " << compared;
+    ++compared;
+    blocked += walked ? 0 : 1;
+  }
+  EXPECT_GT(blocked, 100);  // both answers are exercised
+  EXPECT_LT(blocked, 900);
+  // The turn whose end sweeps through the post, which neither end touches.
+  setPose(a.get(), {2.5, 2, 0.2});
+  setPose(b.get(), {2.5, 2, -0.2});
+  EXPECT_FALSE(validator->checkMotionBisecting(a.get(), b.get()));
 }
 
 TEST(SweptMotionValidatorTest, StepCountGrowsWithDistanceAndRotation) {

@@ -25,6 +25,11 @@ class SweptMotionValidator : public ompl::base::MotionValidator {
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
+  /// The answer of checkMotion(s1, s2), from the same states checked in another order: s2, then
+  /// the middle, then the quarters, and so on. A long motion blocked somewhere inside (a
+  /// planner's direct start-goal connection) is refuted in a few checks instead of a walk.
+  bool checkMotionBisecting(const ompl::base::State* s1, const ompl::base::State* s2) const;
+
   double maxStep() const { return maxStep_; }
   /// Number of sub-steps the motion from s1 to s2 is checked in (>= 1).
   unsigned int stepCount(const ompl::base::State* s1, const ompl::base::State* s2) const;
