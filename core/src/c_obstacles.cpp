@@ -26,7 +26,13 @@ CObstacleSlicer::CObstacleSlicer(std::vector<Polygon> bodyPieces,
       halfTurn_(halfTurn),
       box_(centeredBox(halfX, halfY)) {
   // Turning by at most halfTurn moves a point of a piece at most its radius * halfTurn.
-  for (const Polygon& piece : body_) turnShift_.push_back(radiusAboutOrigin(piece) * halfTurn_);
+  for (const Polygon& piece : body_) {
+    const double radius = radiusAboutOrigin(piece);
+    turnShift_.push_back(radius * halfTurn_);
+    // The swept hull's tangent points lie within radius / cos(pi / 8) of the origin.
+    const double r = radius / std::cos(kPi / 8.0) * (1.0 + 1e-9);
+    reach_.emplace_back(r + halfX_, r + halfY_);
+  }
   for (double shift : turnShift_) {
     obstacleCores_.emplace_back();
     for (const Polygon& obstacle : obstacles_)
@@ -56,12 +62,6 @@ void CObstacleSlicer::addPair(const TurnedPiece& turned, std::size_t i, std::siz
     addRegion(out.surelyHit, minkowskiSum(obstacles_[j], turned.coreAll));
   if (obstacleCores_[i][j].size() >= 3)
     addRegion(out.surelyHit, minkowskiSum(obstacleCores_[i][j], turned.back));
-}
-
-Vec2 CObstacleSlicer::reach(std::size_t piece) const {
-  // The swept hull's tangent points lie within radius / cos(pi / 8) of the origin.
-  const double r = radiusAboutOrigin(body_[piece]) / std::cos(kPi / 8.0) * (1.0 + 1e-9);
-  return {r + halfX_, r + halfY_};
 }
 
 CObstacleSlice CObstacleSlicer::slice(double middle) const {

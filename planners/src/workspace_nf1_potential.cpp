@@ -140,7 +140,12 @@ bool WorkspaceNf1Potential::prepare(const StateGrid&, const ob::SpaceInformation
 double WorkspaceNf1Potential::value(std::size_t, const ob::State* state) const {
   const Pose2 pose = poseOf(state);
   // One rotation for every control point (this runs for every cell the search meets).
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  if (!(pose.theta == turnedTheta_)) {
+    turnedTheta_ = pose.theta;
+    turnedCos_ = std::cos(pose.theta);
+    turnedSin_ = std::sin(pose.theta);
+  }
+  const double c = turnedCos_, s = turnedSin_;
   double sum = 0.0, low = std::numeric_limits<double>::infinity(), high = 0.0;
   for (std::size_t i = 0; i < fields_.size(); ++i) {
     const std::uint32_t raw = fields_[i].at(pose.position() + rotate(controlPoints_[i], c, s));

@@ -54,7 +54,7 @@ class CObstacleSlicer {
                CObstacleSlice& out) const;
   /// Centres farther than this from an obstacle piece's box meet none of its regions with the
   /// body piece (the swept hull's radius plus the box).
-  Vec2 reach(std::size_t piece) const;
+  const Vec2& reach(std::size_t piece) const { return reach_[piece]; }
   std::size_t pieceCount() const { return body_.size(); }
   std::size_t obstacleCount() const { return obstacles_.size(); }
 
@@ -63,6 +63,7 @@ class CObstacleSlicer {
   double halfX_, halfY_, halfTurn_;
   Polygon box_;
   std::vector<double> turnShift_;                    // per body piece: radius * halfTurn
+  std::vector<Vec2> reach_;                          // per body piece
   std::vector<std::vector<Polygon>> obstacleCores_;  // [piece][obstacle]: by box and turn
 };
 

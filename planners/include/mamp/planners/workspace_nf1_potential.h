@@ -14,6 +14,7 @@
 // open as they do to a point, and the search is not drawn into them.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -63,6 +64,10 @@ class WorkspaceNf1Potential : public GridPotential {
   std::vector<Vec2> controlPoints_;
   std::vector<Nf1Field> fields_;
   std::vector<double> unreachedPenalty_;
+  // The last orientation value() turned the control points to: a search meets its 26 neighbours
+  // in three orientations, so most calls skip the sincos. (value() is not for several threads.)
+  mutable double turnedTheta_ = std::numeric_limits<double>::quiet_NaN();
+  mutable double turnedCos_ = 1.0, turnedSin_ = 0.0;
 };
 
 }  // namespace mamp::planners
