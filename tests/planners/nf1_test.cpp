@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <deque>
+#include <random>
+
 namespace mamp::planners {
 namespace {
 
@@ -26,6 +30,55 @@ TEST(Nf1Field, LeavesSealedRegionsUnreached) {
   const Nf1Field field(bitmap, {8.5, 5.5});
   EXPECT_EQ(field.at({1.5, 5.5}), Nf1Field::kUnreached);
   EXPECT_NE(field.at({4.5, 5.5}), Nf1Field::kUnreached);
+}
+
+/// The plain breadth-first search the field must agree with, cell by cell.
+std::vector<std::uint32_t> referenceDistances(const OccupancyBitmap& bitmap, int seedI, int seedJ) {
+  const int w = bitmap.width(), h = bitmap.height();
+  std::vector<std::uint32_t> distance(static_cast<std::size_t>(w) * h, Nf1Field::kUnreached);
+  std::deque<std::pair<int, int>> queue{{seedI, seedJ}};
+  distance[static_cast<std::size_t>(seedJ) * w + seedI] = 0;
+  while (!queue.empty()) {
+    const auto [i, j] = queue.front();
+    queue.pop_front();
+    const std::uint32_t next = distance[static_cast<std::size_t>(j) * w + i] + 1;
+    const int steps[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+    for (const auto& step : steps) {
+      const int ni = i + step[0], nj = j + step[1];
+      if (ni < 0 || nj < 0 || ni >= w || nj >= h || bitmap.blocked(ni, nj)) continue;
+      std::uint32_t& d = distance[static_cast<std::size_t>(nj) * w + ni];
+      if (d != Nf1Field::kUnreached) continue;
+      d = next;
+      queue.emplace_back(ni, nj);
+    }
+  }
+  return distance;
+}
+
+// The wave advances word-wide rows at a time: widths on both sides of the 64-bit words, dense
+// and sparse obstacles, and seeds in blocked cells must all give the search's distances.
+TEST(Nf1Field, AgreesWithABreadthFirstSearchOnRandomBitmaps) {
+  std::mt19937 rng(20261217);
+  const int widths[] = {1, 2, 7, 63, 64, 65, 100, 128, 129, 200};
+  for (int trial = 0; trial < 200; ++trial) {
+    const int w = widths[trial % 10];
+    const int h = 1 + static_cast<int>(rng() % 90);
+    OccupancyBitmap bitmap({{0, 0}, {static_cast<double>(w), static_cast<double>(h)}}, w, h);
+    const double density = 0.05 * static_cast<double>(trial % 12);
+    std::bernoulli_distribution blocked(density);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i)
+        if (blocked(rng)) bitmap.block(i, j);
+    const int si = static_cast<int>(rng() % static_cast<unsigned>(w));
+    const int sj = static_cast<int>(rng() % static_cast<unsigned>(h));
+    const Nf1Field field(bitmap, {si + 0.5, sj + 0.5});
+    const std::vector<std::uint32_t> expected = referenceDistances(bitmap, si, sj);
+    ASSERT_EQ(field.values(), expected) << "trial " << trial << ", " << w << " x " << h;
+    std::uint32_t farthest = 0;
+    for (std::uint32_t d : expected)
+      if (d != Nf1Field::kUnreached) farthest = std::max(farthest, d);
+    EXPECT_EQ(field.maxReached(), farthest) << "trial " << trial;
+  }
 }
 
 }  // namespace
