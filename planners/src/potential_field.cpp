@@ -300,7 +300,9 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
   if (validity_) counts_.validityChecks += validity_->checks();
   switch (*found) {
     case SearchAnswer::Solved: {
-      std::vector<ob::State*> states;
+      // The path owns the states it is given (no copies of each).
+      auto path = std::make_shared<og::PathGeometric>(si_);
+      std::vector<ob::State*>& states = path->getStates();
       for (const Pose2& pose : certifiedSearch_->path()) {
         states.push_back(si_->allocState());
         setPose(states.back(), pose);
@@ -308,8 +310,7 @@ ob::PlannerStatus PotentialField::solveCertified(const ob::State* start, const o
       // The exact start and goal, not their copies through Pose2 (no rounding at the ends).
       si_->copyState(states.front(), start);
       si_->copyState(states.back(), goal);
-      addPath(states);
-      for (ob::State* s : states) si_->freeState(s);
+      addPath(path);
       return ob::PlannerStatus::EXACT_SOLUTION;
     }
     case SearchAnswer::ProvedInfeasible:
@@ -464,6 +465,10 @@ ob::PlannerStatus PotentialField::solveOnGrid(const ob::State* start, const ob::
 void PotentialField::addPath(const std::vector<ob::State*>& states) {
   auto path = std::make_shared<og::PathGeometric>(si_);
   for (const ob::State* s : states) path->append(s);
+  addPath(path);
+}
+
+void PotentialField::addPath(const std::shared_ptr<og::PathGeometric>& path) {
   pdef_->addSolutionPath(path, false, 0.0, getName());
   answer_ = PotentialFieldAnswer::Solved;
 }

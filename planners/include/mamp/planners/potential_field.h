@@ -32,6 +32,10 @@
 #include "mamp/planners/grid_potential.h"
 #include "mamp/planners/state_grid.h"
 
+namespace ompl::geometric {
+class PathGeometric;
+}
+
 namespace mamp::planners {
 
 /// OMPL 1.6 added PlannerStatus::INFEASIBLE; Debian 12's OMPL 1.5.2 lacks it, and there the
@@ -205,7 +209,8 @@ class PotentialField : public ompl::base::Planner {
   ompl::base::PlannerStatus solveOnGrid(const ompl::base::State* start,
                                         const ompl::base::State* goal,
                                         const ompl::base::PlannerTerminationCondition& ptc);
-  void addPath(const std::vector<ompl::base::State*>& states);
+  void addPath(const std::vector<ompl::base::State*>& states);  // copies them
+  void addPath(const std::shared_ptr<ompl::geometric::PathGeometric>& path);
   /// The straight start-goal motion is free: covered by clearance bubbles, or checked.
   bool directlyConnected(const ompl::base::State* start, const ompl::base::State* goal);
 
