@@ -108,8 +108,8 @@ TEST(SweptMotionValidatorTest, ARotationSweepingThroughAPostIsRejected) {
 }
 
 // Bisecting checks the same states in another order, so it must give the same answer on every
-// motion: random motions of the bar among the thin wall and the post, whose contacts last a step
-// or two, so a skipped state would show.
+// motion: random motions of the bar among the thin wall and the post, many of them refused by a
+// state between two valid ends; then the turn whose only contact is a short sweep past the post.
 TEST(SweptMotionValidatorTest, BisectingAgreesWithTheWalkOnRandomMotions) {
   const auto geometry = wallScene();
   const auto si = makeObjectSpaceInformation(geometry, 1, {}, SpaceSettings{});
@@ -118,7 +118,7 @@ TEST(SweptMotionValidatorTest, BisectingAgreesWithTheWalkOnRandomMotions) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> x(0.5, 9.5), y(0.5, 9.5), theta(-kPi, kPi);
   State a(si), b(si);
-  int compared = 0, blocked = 0;
+  int compared = 0, blockedInside = 0;
   while (compared < 1000) {
     setPose(a.get(), {x(rng), y(rng), theta(rng)});
     setPose(b.get(), {x(rng), y(rng), theta(rng)});
@@ -126,10 +126,11 @@ TEST(SweptMotionValidatorTest, BisectingAgreesWithTheWalkOnRandomMotions) {
     const bool walked = validator->checkMotion(a.get(), b.get());
     ASSERT_EQ(validator->checkMotionBisecting(a.get(), b.get()), walked) << "motion " << compared;
     ++compared;
-    blocked += walked ? 0 : 1;
+    // Refused with both ends valid: the states between decided it.
+    blockedInside += !walked && si->isValid(b.get()) ? 1 : 0;
   }
-  EXPECT_GT(blocked, 100);  // both answers are exercised
-  EXPECT_LT(blocked, 900);
+  EXPECT_GT(blockedInside, 100);
+  EXPECT_LT(blockedInside, 900);
   // The turn whose end sweeps through the post, which neither end touches.
   setPose(a.get(), {2.5, 2, 0.2});
   setPose(b.get(), {2.5, 2, -0.2});

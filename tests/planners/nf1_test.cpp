@@ -55,8 +55,8 @@ std::vector<std::uint32_t> referenceDistances(const OccupancyBitmap& bitmap, int
   return distance;
 }
 
-// The wave advances word-wide rows at a time: widths on both sides of the 64-bit words, dense
-// and sparse obstacles, and seeds in blocked cells must all give the search's distances.
+// The wave runs on a framed copy with no bounds tests: narrow and wide bitmaps, every density
+// with every width, and seeds in blocked cells must all give the plain search's distances.
 TEST(Nf1Field, AgreesWithABreadthFirstSearchOnRandomBitmaps) {
   std::mt19937 rng(20261217);
   const int widths[] = {1, 2, 7, 63, 64, 65, 100, 128, 129, 200};
@@ -64,7 +64,7 @@ TEST(Nf1Field, AgreesWithABreadthFirstSearchOnRandomBitmaps) {
     const int w = widths[trial % 10];
     const int h = 1 + static_cast<int>(rng() % 90);
     OccupancyBitmap bitmap({{0, 0}, {static_cast<double>(w), static_cast<double>(h)}}, w, h);
-    const double density = 0.05 * static_cast<double>(trial % 12);
+    const double density = 0.05 * static_cast<double>(trial / 10 % 12);
     std::bernoulli_distribution blocked(density);
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i)

@@ -35,7 +35,7 @@ class SweptMotionValidator : public ompl::base::MotionValidator {
   unsigned int stepCount(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
  private:
-  // Scratch states are recycled so that checking a motion never allocates in steady state; the
+  // Scratch states are recycled so that checking a motion allocates no state in steady state; the
   // mutex keeps the validator safe for planners that check motions from several threads.
   ompl::base::State* borrowState() const;
   void returnState(ompl::base::State* state) const;
