@@ -18,57 +18,43 @@ unsigned int SweptMotionValidator::stepCount(const ob::State* s1, const ob::Stat
 }
 
 bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
-  // As in OMPL, s1 is assumed valid; s2 is checked first because failures cluster at the end.
-  if (!si_->isValid(s2)) {
-    ++invalid_;
-    return false;
-  }
-  const unsigned int n = stepCount(s1, s2);
-  if (n > 1) {
-    ob::State* probe = borrowState();
-    bool valid = true;
-    for (unsigned int i = 1; i < n && valid; ++i) {
-      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
-      valid = si_->isValid(probe);
-    }
-    returnState(probe);
-    if (!valid) {
-      ++invalid_;
-      return false;
-    }
-  }
-  ++valid_;
-  return true;
+  return checkSteps(s1, s2, StepOrder::FromStart);
 }
 
 bool SweptMotionValidator::checkMotionBisecting(const ob::State* s1, const ob::State* s2) const {
-  if (!si_->isValid(s2)) {
-    ++invalid_;
-    return false;
+  return checkSteps(s1, s2, StepOrder::Bisecting);
+}
+
+bool SweptMotionValidator::checkSteps(const ob::State* s1, const ob::State* s2,
+                                      StepOrder order) const {
+  // As in OMPL, s1 is assumed valid; s2 is checked first because failures cluster at the end.
+  bool valid = si_->isValid(s2);
+  const unsigned int n = valid ? stepCount(s1, s2) : 0;
+  if (n > 1) {
+    ob::State* probe = borrowState();
+    auto validAt = [&](unsigned int i) {
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(i) / n, probe);
+      return si_->isValid(probe);
+    };
+    if (order == StepOrder::FromStart) {
+      for (unsigned int i = 1; i < n && valid; ++i) valid = validAt(i);
+    } else {
+      // Open intervals (low, high) of step indices, widest first: each index 1..n-1 is the
+      // middle of exactly one of them.
+      std::vector<std::pair<unsigned int, unsigned int>> intervals{{0, n}};
+      intervals.reserve(n);
+      for (std::size_t next = 0; next < intervals.size() && valid; ++next) {
+        const auto [low, high] = intervals[next];
+        const unsigned int middle = low + (high - low) / 2;
+        valid = validAt(middle);
+        if (middle - low > 1) intervals.emplace_back(low, middle);
+        if (high - middle > 1) intervals.emplace_back(middle, high);
+      }
+    }
+    returnState(probe);
   }
-  const unsigned int n = stepCount(s1, s2);
-  // Open intervals (low, high) of step indices, widest first: each index 1..n-1 is the middle
-  // of exactly one of them.
-  std::vector<std::pair<unsigned int, unsigned int>> intervals;
-  intervals.reserve(n);
-  if (n > 1) intervals.emplace_back(0, n);
-  ob::State* probe = borrowState();
-  bool valid = true;
-  for (std::size_t next = 0; next < intervals.size() && valid; ++next) {
-    const auto [low, high] = intervals[next];
-    const unsigned int middle = low + (high - low) / 2;
-    si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(middle) / n, probe);
-    valid = si_->isValid(probe);
-    if (middle - low > 1) intervals.emplace_back(low, middle);
-    if (high - middle > 1) intervals.emplace_back(middle, high);
-  }
-  returnState(probe);
-  if (!valid) {
-    ++invalid_;
-    return false;
-  }
-  ++valid_;
-  return true;
+  ++(valid ? valid_ : invalid_);
+  return valid;
 }
 
 bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,

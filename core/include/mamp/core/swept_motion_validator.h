@@ -35,6 +35,10 @@ class SweptMotionValidator : public ompl::base::MotionValidator {
   unsigned int stepCount(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
  private:
+  enum class StepOrder { FromStart, Bisecting };
+  /// s2, then the states between in `order`: false at the first invalid one.
+  bool checkSteps(const ompl::base::State* s1, const ompl::base::State* s2, StepOrder order) const;
+
   // Scratch states are recycled so that checking a motion allocates no state in steady state; the
   // mutex keeps the validator safe for planners that check motions from several threads.
   ompl::base::State* borrowState() const;
