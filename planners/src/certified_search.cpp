@@ -46,6 +46,7 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
       tree_(space.grid()),
       levelZeroFlags_(space.grid().levelZeroCount()),
       levelZeroParent_(space.grid().levelZeroCount()),  // all kNoParent
+      levelZeroPotential_(new double[space.grid().levelZeroCount()]),
       from_(si->allocState()),
       to_(si->allocState()),
       probe_(si->allocState()) {}
@@ -156,25 +157,54 @@ bool CertifiedSearch::motionValid(const OpenEntry& e) {
 }
 
 void CertifiedSearch::push(const CellKey& cell, const CellKey& parent, bool fromRoot) {
-  const CellClass c = classOf(cell);
-  if (c == CellClass::Full) return;
-  std::uint8_t& f = flags(cell);
-  if (f & kReached) return;
-  const bool free = !fromRoot && !constrained_ && c == CellClass::Empty &&
-                    parent.level() == cell.level() && classOf(parent) == CellClass::Empty;
-  if (free) {
-    if (f & kQueued) return;
-    f |= kQueued;
-  }
+  // Classified when it comes to the top (classifyFront): most neighbours never do.
+  if (flags(cell) & kReached) return;
   const double u = keyOf(cell);
   if (!std::isfinite(u)) return;
-  open_.push_back({u, c == CellClass::Empty ? 0u : 1u, order_++, cell, parent, fromRoot});
+  open_.push_back({u, kUnclassified, order_++, cell, parent, fromRoot});
   std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
 }
 
+void CertifiedSearch::classifyFront() {
+  // An entry comes to the top before every other of its potential and order, so the entries
+  // taken, and the tops the search compares, are those of classifying each entry when it is
+  // pushed: FULL cells dropped, and a second move into a cell queued for a free one.
+  while (!open_.empty() && open_.front().rank == kUnclassified) {
+    std::pop_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+    OpenEntry e = open_.back();
+    open_.pop_back();
+    const CellClass c = classOf(e.cell);
+    if (c == CellClass::Full) continue;
+    const bool free = !e.fromRoot && !constrained_ && c == CellClass::Empty &&
+                      e.parent.level() == e.cell.level() && classOf(e.parent) == CellClass::Empty;
+    if (free) {
+      std::uint8_t& f = flags(e.cell);
+      if (f & kQueued) continue;
+      f |= kQueued;
+    }
+    e.rank = c == CellClass::Empty ? kEmptyRank : kMixedRank;
+    open_.push_back(e);
+    std::push_heap(open_.begin(), open_.end(), std::greater<OpenEntry>());
+  }
+}
+
+double CertifiedSearch::potentialValue(const CellKey& cell) {
+  auto value = [&] {
+    setPose(probe_, space_.grid().centre(cell));
+    return potential_.value(space_.grid().levelZeroIndex(cell), probe_);
+  };
+  if (cell.level() != 0) return value();
+  const std::size_t slot = tree_.slot(cell);
+  std::uint8_t& f = levelZeroFlags_[slot];
+  if (!(f & kValued)) {
+    levelZeroPotential_[slot] = value();
+    f |= kValued;
+  }
+  return levelZeroPotential_[slot];
+}
+
 double CertifiedSearch::potentialAt(const CellKey& cell) {
-  setPose(probe_, space_.grid().centre(cell));
-  const double u = potential_.value(space_.grid().levelZeroIndex(cell), probe_);
+  const double u = potentialValue(cell);
   if (!distance_ || !std::isfinite(u)) return u;  // infinite: the potential rules the cell out
   const std::uint16_t steps = distance_->steps(cell);
   if (steps == CSpaceDistance::kUnreached) return std::numeric_limits<double>::infinity();
@@ -350,7 +380,7 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
   unsigned nextProofRound = 1;
   std::uint64_t pops = 0;
   for (;;) {
-    while (!open_.empty()) {
+    for (classifyFront(); !open_.empty(); classifyFront()) {
       if ((++pops & 63u) == 0 && ptc) return SearchAnswer::TimeLimit;
       if (budget_ > 0 && counts_.expanded >= budget_) return SearchAnswer::BudgetSpent;
       // A refused leaf closer to the goal than anything open: the search is about to climb out

@@ -76,6 +76,7 @@ class CertifiedSearch {
     kChecked = 4,  // the centre's validity is known
     kValid = 8,
     kRejected = 16,  // refused at least once and not entered
+    kValued = 32,    // levelZeroPotential_ holds the cell's potential
   };
   static constexpr std::uint8_t kNoParent = 0, kRootParent = 0xff, kFarParent = 0xfe;
   struct LeafState {
@@ -83,9 +84,12 @@ class CertifiedSearch {
     CellKey parent;
     bool fromRoot = false;
   };
+  /// An entry's rank among those of equal potential: not classified yet first (so it is
+  /// classified before an equal one is taken), then EMPTY, then MIXED.
+  enum Rank : std::uint32_t { kUnclassified = 0, kEmptyRank = 1, kMixedRank = 2 };
   struct OpenEntry {
     double potential;
-    std::uint32_t rank;  // EMPTY before MIXED at equal potential
+    std::uint32_t rank;
     std::uint64_t order;
     CellKey cell;
     CellKey parent;
@@ -101,6 +105,8 @@ class CertifiedSearch {
   /// The potential, or once the C-space NF1 is built, its cost with the potential breaking ties
   /// (infinite where either rules the cell out).
   double potentialAt(const CellKey& cell);
+  /// The potential's value at the cell's centre.
+  double potentialValue(const CellKey& cell);
   /// The open list's key of a leaf: its potential, 0 for a leaf ruled out that touches the goal's,
   /// infinite for a leaf the search drops.
   double keyOf(const CellKey& cell);
@@ -120,6 +126,8 @@ class CertifiedSearch {
   bool centreValid(const CellKey& leaf);
   bool motionValid(const OpenEntry& entry);
   void push(const CellKey& cell, const CellKey& parent, bool fromRoot);
+  /// Classifies the entries at the top of the open list until the top one is classified.
+  void classifyFront();
   void expand(const CellKey& leaf, bool root);
   bool tryGoal(const CellKey& leaf, bool root);
   /// Splits refused leaves of lowest potential, below `below`; false when none was split.
@@ -145,7 +153,10 @@ class CertifiedSearch {
   bool constrained_;
   CellTree tree_;
   ZeroedBytes levelZeroFlags_;
-  ZeroedBytes levelZeroParent_;            // direction 0..26 from its parent, or a marker
+  ZeroedBytes levelZeroParent_;  // direction 0..26 from its parent, or a marker
+  // A cell is met from each of its expanded neighbours: its potential is worked out once (not
+  // initialised: kValued says which are set).
+  std::unique_ptr<double[]> levelZeroPotential_;
   std::vector<CellKey> reachedLevelZero_;  // in the order reached: the tree without a grid scan
   std::unordered_map<CellKey, LeafState, CellKeyHash> fine_;        // leaves below level 0
   std::unordered_map<CellKey, LeafState, CellKeyHash> farParents_;  // level-0 leaves, other parents
