@@ -46,7 +46,9 @@ CertifiedSearch::CertifiedSearch(const ob::SpaceInformationPtr& si, CertifiedCSp
       tree_(space.grid()),
       levelZeroFlags_(space.grid().levelZeroCount()),
       levelZeroParent_(space.grid().levelZeroCount()),  // all kNoParent
-      levelZeroPotential_(new double[space.grid().levelZeroCount()]),
+      levelZeroPotential_(space.grid().levelZeroCount() <= kMostValuedCells
+                              ? new double[space.grid().levelZeroCount()]
+                              : nullptr),
       from_(si->allocState()),
       to_(si->allocState()),
       probe_(si->allocState()) {}
@@ -193,7 +195,7 @@ double CertifiedSearch::potentialValue(const CellKey& cell) {
     setPose(probe_, space_.grid().centre(cell));
     return potential_.value(space_.grid().levelZeroIndex(cell), probe_);
   };
-  if (cell.level() != 0) return value();
+  if (cell.level() != 0 || !levelZeroPotential_) return value();
   const std::size_t slot = tree_.slot(cell);
   std::uint8_t& f = levelZeroFlags_[slot];
   if (!(f & kValued)) {

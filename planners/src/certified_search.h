@@ -155,7 +155,9 @@ class CertifiedSearch {
   ZeroedBytes levelZeroFlags_;
   ZeroedBytes levelZeroParent_;  // direction 0..26 from its parent, or a marker
   // A cell is met from each of its expanded neighbours: its potential is worked out once (not
-  // initialised: kValued says which are set).
+  // initialised: kValued says which are set). Not on giant grids, whose long searches would
+  // touch most of its 8 bytes a cell.
+  static constexpr std::size_t kMostValuedCells = std::size_t{1} << 21;
   std::unique_ptr<double[]> levelZeroPotential_;
   std::vector<CellKey> reachedLevelZero_;  // in the order reached: the tree without a grid scan
   std::unordered_map<CellKey, LeafState, CellKeyHash> fine_;        // leaves below level 0
