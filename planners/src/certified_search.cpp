@@ -399,6 +399,9 @@ SearchAnswer CertifiedSearch::run(const ob::PlannerTerminationCondition& ptc) {
       if (!provedOnce_ && (counts_.expanded >= proofAfter_ || stalled)) {
         if (const auto answer = tryProof(ptc)) return *answer;
         orderByCSpaceDistance(ptc);
+        // Keyed again: the new top is classified before it is taken.
+        classifyFront();
+        if (open_.empty()) break;
       }
       if (eager && refineFrontier(ptc, open_.front().potential)) {
         ++counts_.rounds;

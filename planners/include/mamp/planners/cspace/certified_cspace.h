@@ -1,8 +1,9 @@
 // The certified configuration space of one rigid-body query in SE(2): every cell of the grid is
 // FULL (every configuration in it collides), EMPTY (every one is collision-free) or MIXED
 // (neither is known). Cells are classified two ways, both sound:
-//  - one at a time, when the search first meets them, against the C-obstacle slice of their size
-//    and orientation (regions bucketed by position, so a cell meets only the regions near it);
+//  - one at a time, when the search comes to them (an entry at the top of its open list), against
+//    the C-obstacle slice of their size and orientation (regions bucketed by position, so a cell
+//    meets only the regions near it);
 //  - all level-0 cells at once, by rasterising the slices into bit rows, when a proof needs them:
 //    the fixed obstacles' layer and one layer per object held still, found in a CSpaceCache when
 //    an earlier query built them.
