@@ -41,8 +41,9 @@ bool SweptMotionValidator::checkSteps(const ob::State* s1, const ob::State* s2,
     } else {
       // Open intervals (low, high) of step indices, widest first: each index 1..n-1 is the
       // middle of exactly one of them.
-      std::vector<std::pair<unsigned int, unsigned int>> intervals{{0, n}};
+      std::vector<std::pair<unsigned int, unsigned int>> intervals;
       intervals.reserve(n);
+      intervals.emplace_back(0, n);
       for (std::size_t next = 0; next < intervals.size() && valid; ++next) {
         const auto [low, high] = intervals[next];
         const unsigned int middle = low + (high - low) / 2;

@@ -145,10 +145,14 @@ bool CertifiedSearch::centreValid(const CellKey& leaf) {
   return f & kValid;
 }
 
-bool CertifiedSearch::motionValid(const OpenEntry& e) {
+bool CertifiedSearch::freeMove(const OpenEntry& e, CellClass cellClass) {
   // Both EMPTY and of one size: the straight move between their centres stays in their union.
-  if (!e.fromRoot && !constrained_ && e.parent.level() == e.cell.level() &&
-      classOf(e.parent) == CellClass::Empty && classOf(e.cell) == CellClass::Empty) {
+  return !e.fromRoot && !constrained_ && cellClass == CellClass::Empty &&
+         e.parent.level() == e.cell.level() && classOf(e.parent) == CellClass::Empty;
+}
+
+bool CertifiedSearch::motionValid(const OpenEntry& e) {
+  if (freeMove(e, classOf(e.cell))) {
     ++counts_.freeMoves;
     return true;
   }
@@ -160,7 +164,7 @@ bool CertifiedSearch::motionValid(const OpenEntry& e) {
 
 void CertifiedSearch::push(const CellKey& cell, const CellKey& parent, bool fromRoot) {
   // Classified when it comes to the top (classifyFront): most neighbours never do.
-  if (flags(cell) & kReached) return;
+  if (flagsOf(cell) & kReached) return;  // flagsOf: no state made for a cell only pushed
   const double u = keyOf(cell);
   if (!std::isfinite(u)) return;
   open_.push_back({u, kUnclassified, order_++, cell, parent, fromRoot});
@@ -177,9 +181,7 @@ void CertifiedSearch::classifyFront() {
     open_.pop_back();
     const CellClass c = classOf(e.cell);
     if (c == CellClass::Full) continue;
-    const bool free = !e.fromRoot && !constrained_ && c == CellClass::Empty &&
-                      e.parent.level() == e.cell.level() && classOf(e.parent) == CellClass::Empty;
-    if (free) {
+    if (freeMove(e, c)) {
       std::uint8_t& f = flags(e.cell);
       if (f & kQueued) continue;
       f |= kQueued;

@@ -124,6 +124,8 @@ class CertifiedSearch {
   bool parentOf(const CellKey& leaf, CellKey& parent) const;  // false for the root
   Pose2 poseOf(const CellKey& leaf, bool root) const;
   bool centreValid(const CellKey& leaf);
+  /// The entry's move needs no check (`cellClass` is its cell's).
+  bool freeMove(const OpenEntry& entry, CellClass cellClass);
   bool motionValid(const OpenEntry& entry);
   void push(const CellKey& cell, const CellKey& parent, bool fromRoot);
   /// Classifies the entries at the top of the open list until the top one is classified.
